@@ -1,0 +1,31 @@
+# One entry point. `make figures` and `make test` set up .venv/ first when it is missing or
+# older than pyproject.toml (the pinned dependency list).
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
+
+.PHONY: setup figures test bench clean-venv
+
+setup: $(STAMP)
+
+$(STAMP): pyproject.toml
+	@echo "setting up $(VENV) from the pins in pyproject.toml (about a minute with a warm pip cache)"
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[dev]'
+	$(PY) -m ipykernel install --prefix $(VENV) --name python3 >/dev/null
+	touch $(STAMP)
+
+# Executes every notebook in place (outputs are committed) and writes figures/.
+figures: $(STAMP)
+	$(PY) -m paper_lib figures
+
+test: $(STAMP)
+	$(PY) -m pytest
+
+bench: $(STAMP)
+	$(PY) -m paper_lib.bench
+
+clean-venv:
+	rm -rf $(VENV)

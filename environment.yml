@@ -1,0 +1,24 @@
+# Conda route: `conda env create -f environment.yml && conda activate paper_lib && pip install -e . --no-deps`
+# The pins are the same as pyproject.toml's (tests/test_environment.py checks it); they are
+# installed from PyPI through pip so both routes get the very same wheels.
+name: paper_lib
+channels:
+  - conda-forge
+dependencies:
+  - python=3.11
+  - pip
+  - pip:
+      - numpy==2.4.6
+      - scipy==1.17.1
+      - scikit-learn==1.9.1
+      - matplotlib==3.11.2
+      - pyvista==0.49.3
+      - vtk==9.7.2
+      - pooch==1.9.0
+      - tqdm==4.70.1
+      - imageio==2.38.2
+      - jupyterlab==4.6.7
+      - ipykernel==7.4.0
+      - nbval==0.11.0
+      - pytest==9.2.0
+      - hypothesis==6.155.2
