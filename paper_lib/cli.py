@@ -24,6 +24,30 @@ def _fetch(args):
         print(f"{trial}: {fetch_trial(trial, progressbar=True)}")
 
 
+def resolve_motions(items, fps=None):
+    """Trial ids (from data/trials.tsv) or BVH paths to motions."""
+    from .bvh import read_bvh
+    from .data import load_trial, registry
+
+    trials = registry()
+    motions = [load_trial(x) if x in trials else read_bvh(x) for x in items]
+    return [m.resample(fps) for m in motions] if fps else motions
+
+
+def _fit(args):
+    from .model import MotionModel
+
+    model = MotionModel(alignment=args.alignment, variance_kept=args.variance_kept, n_clusters=args.k,
+                        k_max=args.k_max, random_state=args.seed, fps=args.fps,
+                        progress=not args.json).fit(resolve_motions(args.motions))
+    summary = model.summary()
+    if args.json:
+        print(json.dumps(summary))
+        return
+    for key, value in summary.items():
+        print(f"{key:>20}: {value}")
+
+
 def _figures(args):
     """Execute every notebook in place (outputs are committed), each writing its figures."""
     import os
@@ -56,6 +80,18 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("fetch", help="fetch and verify registered trials (all by default)")
     p.add_argument("trials", nargs="*", metavar="TRIAL", help="trial ids from data/trials.tsv, e.g. 16_32")
     p.set_defaults(run=_fetch)
+
+    p = sub.add_parser("fit", help="fit the model to one or more trials/BVH files and print its key numbers")
+    p.add_argument("motions", nargs="+", metavar="TRIAL_OR_BVH_PATH",
+                   help="trial ids from data/trials.tsv or BVH paths; several make one model of several sequences")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--alignment", default="root-horizontal", choices=["none", "root-horizontal", "procrustes"])
+    p.add_argument("--variance-kept", type=float, default=0.95, help="variance kept by the linear PDM (default 0.95)")
+    p.add_argument("--k", type=int, default=None, help="number of clusters (default: the natural k)")
+    p.add_argument("--k-max", type=int, default=40, help="largest k of the cost curve (default 40)")
+    p.add_argument("--fps", type=float, default=None, help="resample to this frame rate first")
+    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.set_defaults(run=_fit)
 
     p = sub.add_parser("figures", help="execute every notebook in place, writing figures/")
     p.add_argument("notebooks", nargs="*", metavar="NOTEBOOK", help="only these notebooks")

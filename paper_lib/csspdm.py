@@ -1,0 +1,155 @@
+"""The Constrained Shape Space PDM: step 5 (paper section 3.2, Figs. 1 and 7).
+
+Fuzzy k-means (fuzzy c-means, Bezdek 1981) at the natural k splits the reduced data into
+clusters, seeded from the k-means centres; every frame joins the cluster of its largest
+membership, and each cluster gets its own PCA: a local linear patch with its mean, modes
+and +-c sqrt(lambda) bounds, drawn as a rectangle in the paper's Figure 7.
+
+A shape is allowable when it lies inside some patch (on the patch's subspace and within
+its bounds). The closest allowable shape projects onto each patch, clips the coefficients
+to the bounds, and keeps the nearest result.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .clustering import kmeans
+from .errors import ParameterError
+from .validation import as_data_matrix, check_range
+
+
+def fuzzy_c_means(B, centres, m: float = 2.0, max_iter: int = 300, tol: float = 1e-7):
+    """Fuzzy c-means from initial centres. Returns (centres, memberships (n, k), iterations).
+
+    Memberships u_ik = 1 / sum_j (d_ik / d_ij)^(2/(m-1)); centres are the u^m-weighted means.
+    """
+    centres = np.array(centres, dtype=float)
+    power = 2.0 / (m - 1.0)
+    for it in range(1, max_iter + 1):
+        d2 = ((B[:, None, :] - centres[None]) ** 2).sum(axis=2)
+        d2 = np.maximum(d2, 1e-300)  # a frame on a centre gets (almost) full membership
+        inv = d2 ** (-power / 2)
+        U = inv / inv.sum(axis=1, keepdims=True)
+        W = U ** m
+        new = (W.T @ B) / W.sum(axis=0)[:, None]
+        shift = np.abs(new - centres).max()
+        centres = new
+        if shift < tol:
+            break
+    return centres, U, it
+
+
+@dataclass(frozen=True)
+class Patch:
+    """One local linear patch of the CSSPDM, in the reduced space of the linear PDM.
+
+    ``modes`` (r, t) are the local eigenvectors, ``eigenvalues`` (r,) their variances,
+    ``bounds`` = c sqrt(eigenvalues), ``members`` the training frames in the cluster.
+    """
+
+    mean: np.ndarray
+    modes: np.ndarray
+    eigenvalues: np.ndarray
+    bounds: np.ndarray
+    members: np.ndarray
+
+    def coefficients(self, B) -> np.ndarray:
+        return (np.atleast_2d(B) - self.mean) @ self.modes.T
+
+    def closest(self, B) -> np.ndarray:
+        """Closest point of the patch (projection onto its subspace, then clipping)."""
+        c = np.clip(self.coefficients(B), -self.bounds, self.bounds)
+        return self.mean + c @ self.modes
+
+    def corners(self, dims=(0, 1)) -> np.ndarray:
+        """The rectangle spanned by the first two local modes, drawn in the plane ``dims``
+        of the reduced space (closed polygon, 5 x 2), as in Figure 7."""
+        r = min(2, len(self.bounds))
+        signs = np.array([[-1, -1], [1, -1], [1, 1], [-1, 1], [-1, -1]])[:, :r]
+        pts = self.mean + (signs * self.bounds[:r]) @ self.modes[:r]
+        return pts[:, list(dims)]
+
+
+def fit_patch(B_members, members, bound: float = 3.0, variance_kept: float = 1.0, centre=None) -> Patch:
+    """Local PCA of one cluster's members. A cluster of one frame is a point patch."""
+    mean = B_members.mean(axis=0) if len(B_members) else np.asarray(centre, dtype=float)
+    t = B_members.shape[1]
+    if len(B_members) < 2:
+        return Patch(mean, np.zeros((0, t)), np.zeros(0), np.zeros(0), members)
+    _, s, Vt = np.linalg.svd(B_members - mean, full_matrices=False)
+    lam = s ** 2 / (len(B_members) - 1)
+    keep = lam > 1e-12 * lam[0]
+    ratio = np.cumsum(lam[keep]) / lam[keep].sum()
+    r = int(np.searchsorted(ratio, variance_kept - 1e-12) + 1)
+    Vt = Vt[:r] * np.sign(Vt[:r, [0]] + (Vt[:r, [0]] == 0))  # sign convention: first entry >= 0
+    return Patch(mean, Vt, lam[:r], bound * np.sqrt(lam[:r]), members)
+
+
+class CSSPDM:
+    """Fuzzy k-means clusters with one PCA patch each.
+
+    Parameters
+    ----------
+    n_clusters : int
+        Number of clusters (the natural k in the paper).
+    fuzziness : float > 1, default 2.0
+        The fuzzy c-means exponent m (the paper does not state it; 2 is the usual choice).
+    bound : float > 0, default 3.0
+        Patch bounds are +-bound sqrt(lambda) along each local mode.
+    patch_variance_kept : float in (0, 1], default 1.0
+        Local modes kept per patch; 1.0 keeps every mode with non-zero variance, so a patch
+        is a box in the reduced space.
+    n_init, random_state : k-means restarts and seed for the fuzzy k-means start.
+
+    Attributes
+    ----------
+    centres_ (k, t), memberships_ (n, k), labels_ (n,), patches_ (tuple of Patch).
+    """
+
+    def __init__(self, n_clusters: int, fuzziness: float = 2.0, bound: float = 3.0,
+                 patch_variance_kept: float = 1.0, n_init: int = 10, random_state: int = 0):
+        self.n_clusters = n_clusters
+        self.fuzziness = fuzziness
+        self.bound = bound
+        self.patch_variance_kept = patch_variance_kept
+        self.n_init = n_init
+        self.random_state = random_state
+
+    def fit(self, B) -> "CSSPDM":
+        B = as_data_matrix(B, name="B")
+        check_range("n_clusters", self.n_clusters, 1, integer=True)
+        check_range("fuzziness", self.fuzziness, 1, low_open=True)
+        check_range("bound", self.bound, 0, low_open=True)
+        check_range("patch_variance_kept", self.patch_variance_kept, 0, 1, low_open=True)
+        if self.n_clusters > B.shape[0]:
+            raise ParameterError(f"n_clusters={self.n_clusters} is larger than the number of frames ({B.shape[0]})")
+        start = kmeans(B, self.n_clusters, self.n_init, self.random_state).cluster_centers_
+        self.centres_, self.memberships_, self.n_iter_ = fuzzy_c_means(B, start, self.fuzziness)
+        self.labels_ = self.memberships_.argmax(axis=1)
+        self.patches_ = tuple(
+            fit_patch(B[self.labels_ == k], np.flatnonzero(self.labels_ == k), self.bound,
+                      self.patch_variance_kept, centre=self.centres_[k])
+            for k in range(self.n_clusters)
+        )
+        return self
+
+    def closest_allowable(self, B):
+        """(closest allowable points, index of the patch each came from) for rows of B."""
+        B = as_data_matrix(B, name="B")
+        candidates = np.stack([p.closest(B) for p in self.patches_])  # (k, n, t)
+        dist = np.linalg.norm(candidates - B[None], axis=2)
+        which = dist.argmin(axis=0)
+        return candidates[which, np.arange(len(B))], which
+
+    def distance_to_model(self, B) -> np.ndarray:
+        """Distance from each row of B to the nearest allowable shape (0 inside a patch)."""
+        B = as_data_matrix(B, name="B")
+        closest, _ = self.closest_allowable(B)
+        return np.linalg.norm(closest - B, axis=1)
+
+    def is_allowable(self, B, atol: float = 1e-9) -> np.ndarray:
+        """Whether each row of B lies in some patch (within ``atol`` of it)."""
+        return self.distance_to_model(B) <= atol

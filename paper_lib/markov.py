@@ -1,0 +1,146 @@
+"""The Markov chain over clusters and its highest-probability path: steps 6-7 (section 3.4,
+Figs. 9-12).
+
+Each training sequence becomes a sequence of cluster labels. Counting label(t) -> label(t+1)
+within each sequence (never across the join of two trials) and normalising each row gives
+the one-step transition matrix p_ij = P(C_j at t | C_i at t-1).
+
+A state whose row has no counts (it occurs only as the last frame of a sequence, or not at
+all) gets p_ii = 1: it is recorded as never left, so every row sums to one, and it is listed
+in ``dead_ends_`` together with states that have self-transitions only. The highest-
+probability path moves from state i to argmax_{j != i} p_ij (ties go to the lower index);
+self-transitions are ignored, or the chain would never move. From a dead end there is no
+move, and the path stops there.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import ParameterError
+from .validation import check_range
+
+
+@dataclass(frozen=True)
+class ProbablePath:
+    """The argmax (j != i) walk from ``start``: a transient part, then a cycle repeated forever.
+
+    When the walk runs into a state it cannot leave, ``cycle`` is empty and ``dead_end`` is
+    that state (also the last of ``transient``).
+    """
+
+    start: int
+    transient: tuple[int, ...]
+    cycle: tuple[int, ...]
+    dead_end: int | None = None
+
+
+class MarkovChain:
+    """First-order Markov chain over ``n_states`` cluster labels.
+
+    Attributes
+    ----------
+    counts_ (n, n): transitions counted within sequences.
+    transitions_ (n, n): row-normalised counts (rows sum to 1; see module docstring).
+    dead_ends_: states that are never left for another state.
+    occupancy_ (n,): frames spent in each state.
+    """
+
+    def __init__(self, n_states: int):
+        self.n_states = n_states
+
+    def fit(self, sequences) -> "MarkovChain":
+        check_range("n_states", self.n_states, 1, integer=True)
+        if isinstance(sequences, np.ndarray) and sequences.ndim == 1:
+            sequences = [sequences]
+        sequences = [np.asarray(s) for s in sequences]
+        if not sequences or any(len(s) == 0 for s in sequences):
+            raise ParameterError("every label sequence must hold at least one frame")
+        n = self.n_states
+        counts = np.zeros((n, n))
+        occupancy = np.zeros(n)
+        for s in sequences:
+            if not np.issubdtype(s.dtype, np.integer) or s.min() < 0 or s.max() >= n:
+                raise ParameterError(f"labels must be integers in [0, {n - 1}]")
+            np.add.at(counts, (s[:-1], s[1:]), 1)
+            occupancy += np.bincount(s, minlength=n)
+        totals = counts.sum(axis=1)
+        P = np.divide(counts, totals[:, None], out=np.zeros_like(counts), where=totals[:, None] > 0)
+        P[totals == 0, totals == 0] = 1.0
+        off = P - np.diag(np.diag(P))
+        self.counts_ = counts
+        self.transitions_ = P
+        self.occupancy_ = occupancy
+        self.dead_ends_ = tuple(int(i) for i in np.flatnonzero(off.sum(axis=1) == 0))
+        return self
+
+    def dwell_times(self) -> np.ndarray:
+        """Expected frames per visit, 1 / (1 - p_ii) (inf for a state never left)."""
+        stay = np.diag(self.transitions_)
+        with np.errstate(divide="ignore"):
+            return np.where(stay < 1, 1.0 / (1.0 - stay), np.inf)
+
+    def next_state(self, i: int) -> int | None:
+        """argmax_{j != i} p_ij, or None from a dead end."""
+        row = self.transitions_[i].copy()
+        row[i] = -1.0
+        j = int(np.argmax(row))
+        return j if row[j] > 0 else None
+
+    def highest_probability_path(self, start: int) -> ProbablePath:
+        check_range("start", start, 0, self.n_states - 1, integer=True)
+        seen, order = {}, []
+        state = start
+        while state is not None and state not in seen:
+            seen[state] = len(order)
+            order.append(state)
+            state = self.next_state(state)
+        if state is None:
+            return ProbablePath(start, tuple(order), (), dead_end=order[-1])
+        k = seen[state]
+        return ProbablePath(start, tuple(order[:k]), tuple(order[k:]))
+
+    def paths(self, starts=None) -> list[ProbablePath]:
+        """Paths from every occupied state (or from ``starts``)."""
+        if starts is None:
+            starts = np.flatnonzero(self.occupancy_ > 0)
+        return [self.highest_probability_path(int(s)) for s in starts]
+
+    def dominant_cycle(self) -> tuple[int, ...]:
+        """The cycle most occupied states lead to (ties: the longer cycle), written from the
+        state of the lowest id. Empty when every path ends in a dead end."""
+        cycles = Counter()
+        for p in self.paths():
+            if p.cycle:
+                r = int(np.argmin(p.cycle))
+                cycles[p.cycle[r:] + p.cycle[:r]] += 1
+        if not cycles:
+            return ()
+        return max(cycles, key=lambda c: (cycles[c], len(c), tuple(-x for x in c)))
+
+    def cycle_period(self, cycle) -> float:
+        """Expected frames to go once round the cycle: the sum of its dwell times."""
+        return float(self.dwell_times()[list(cycle)].sum()) if len(cycle) else float("nan")
+
+    def cycle_order(self, cycle) -> np.ndarray:
+        """A permutation of the states: the cycle in order, then every other state by id.
+        Reorders the transition matrix so the cycle shows as a band beside the diagonal."""
+        rest = [s for s in range(self.n_states) if s not in set(cycle)]
+        return np.array(list(cycle) + rest, dtype=int)
+
+    def sample(self, n_frames: int, start: int, random_state: int = 0) -> np.ndarray:
+        """A random label sequence from the chain; dwell times are geometric with mean
+        1 / (1 - p_ii), as in the training data."""
+        check_range("n_frames", n_frames, 1, integer=True)
+        check_range("start", start, 0, self.n_states - 1, integer=True)
+        rng = np.random.default_rng(random_state)
+        cdf = np.cumsum(self.transitions_, axis=1)
+        u = rng.random(n_frames)
+        out = np.empty(n_frames, dtype=int)
+        out[0] = start
+        for t in range(1, n_frames):
+            out[t] = min(int(np.searchsorted(cdf[out[t - 1]], u[t], side="right")), self.n_states - 1)
+        return out

@@ -1,0 +1,73 @@
+"""Periods: the training motion's own period and the model's cycle period (claim 4).
+
+The paper claims that at the natural number of clusters the model's cyclic period equals
+that of the training motion. The model's period is the sum of expected dwell times along
+the cycle (:meth:`MarkovChain.cycle_period`). The data's period is measured here from the
+reduced trajectory b(t) itself by autocorrelation:
+
+    r(L) = sum_t <b_t - mean, b_{t+L} - mean> / (n - L),   normalised by r(0),
+
+pooled over sequences (each lag uses only pairs inside one sequence). The period is the
+earliest local maximum of r in [min_period, max_fraction x longest sequence] that reaches
+``peak_ratio`` (0.9) of the highest one there: the earliest, because multiples of the period
+peak as high. For gait it is one full stride (left and right step), since a half stride
+mirrors the limbs and correlates poorly.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .errors import ParameterError
+from .validation import as_data_matrix, check_range
+
+
+@dataclass(frozen=True)
+class PeriodEstimate:
+    frames: int
+    lags: np.ndarray
+    autocorrelation: np.ndarray
+
+    def seconds(self, frame_time: float) -> float:
+        return self.frames * frame_time
+
+
+def data_period(sequences, min_period: int = 36, max_fraction: float = 0.75,
+                peak_ratio: float = 0.9) -> PeriodEstimate:
+    """Period in frames of one or more reduced trajectories (see module docstring).
+
+    ``min_period`` defaults to 36 frames (0.3 s at 120 fps), shorter than any human stride.
+    """
+    if isinstance(sequences, np.ndarray):
+        sequences = [sequences]
+    sequences = [as_data_matrix(s, name="trajectory", min_rows=2) for s in sequences]
+    check_range("min_period", min_period, 1, integer=True)
+    check_range("max_fraction", max_fraction, 0, 1, low_open=True, high_open=True)
+    check_range("peak_ratio", peak_ratio, 0, 1, low_open=True)
+    longest = max(len(s) for s in sequences)
+    max_lag = int(max_fraction * longest)
+    if max_lag <= min_period + 1:
+        raise ParameterError(
+            f"the longest sequence ({longest} frames) is too short to measure a period of at least "
+            f"{min_period} frames")
+    mean = np.concatenate(sequences).mean(axis=0)
+    lags = np.arange(max_lag + 1)
+    num = np.zeros(len(lags))
+    pairs = np.zeros(len(lags))
+    for s in sequences:
+        n = len(s)
+        f = np.fft.rfft(s - mean, n=2 * n, axis=0)  # zero-padded: linear, not circular, correlation
+        ac = np.fft.irfft(f * f.conj(), n=2 * n, axis=0)[:n].sum(axis=1)
+        m = min(n, len(lags))
+        num[:m] += ac[:m]
+        pairs[:m] += n - np.arange(m)
+    r = np.divide(num, pairs, out=np.zeros_like(num), where=pairs > 0)
+    r = r / r[0]
+    inner = np.arange(max(min_period, 1), max_lag)
+    peaks = inner[(r[inner] >= r[inner - 1]) & (r[inner] >= r[inner + 1])]
+    if len(peaks) == 0:
+        raise ParameterError("no periodicity found: the autocorrelation has no peak in the allowed lags")
+    best = r[peaks].max()
+    return PeriodEstimate(frames=int(peaks[r[peaks] >= peak_ratio * best][0]), lags=lags, autocorrelation=r)
