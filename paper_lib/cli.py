@@ -55,16 +55,27 @@ def _figures(args):
 
     import nbformat
     from nbclient import NotebookClient
+    from traitlets.config import Config
+    from nbclient.exceptions import CellExecutionError
 
     paths = sorted(NOTEBOOK_DIR.glob("*.ipynb")) if not args.notebooks else [Path(p) for p in args.notebooks]
     if not paths:
         print(f"no notebooks in {NOTEBOOK_DIR}")
+    tmpdir = tempfile.mkdtemp(prefix="paper_lib_kernels_")
     for i, path in enumerate(paths, 1):
         start = time.perf_counter()
         print(f"[{i}/{len(paths)}] {path.name} ...", end="", flush=True)
         nb = nbformat.read(path, as_version=4)
-        NotebookClient(nb, timeout=args.timeout, kernel_name="python3",
-                       resources={"metadata": {"path": str(path.parent)}}).execute()
+        for cell in nb.cells:
+            cell.metadata.pop("execution", None)
+        try:
+            # IPC transport: a local kernel needs no TCP port; no timing metadata: stable files.
+            config = Config({"KernelManager": {"transport": "ipc", "ip": str(Path(tmpdir) / "kernel")}})
+            NotebookClient(nb, config=config, kernel_name="python3", timeout=args.timeout, record_timing=False,
+                           resources={"metadata": {"path": str(path.parent)}}).execute()
+        except CellExecutionError as exc:
+            print()
+            raise PaperLibError(f"{path}: a cell failed ({exc.ename}: {exc.evalue}); the notebook was not rewritten") from None
         with tempfile.NamedTemporaryFile("w", dir=path.parent, suffix=".ipynb", delete=False) as tmp:
             nbformat.write(nb, tmp)
         os.replace(tmp.name, path)

@@ -8,6 +8,8 @@ open is a parameter here with a documented default.
 
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 
 from .bvh import Motion
@@ -52,7 +54,8 @@ class MotionModel:
     Attributes (after fit)
     ----------------------
     training_, pdm_, reduced_ (N, t), cost_curve_, n_clusters_, csspdm_, labels_ (N,),
-    chain_, cycle_, cycle_period_frames_, data_period_, frame_time_.
+    chain_, cycle_, cycle_period_frames_, data_period_ (None when the reduced trajectory
+    shows no period), frame_time_.
     """
 
     def __init__(self, alignment="root-horizontal", variance_kept=0.95, n_clusters=None, k_max=40,
@@ -94,14 +97,34 @@ class MotionModel:
         self.cost_curve_ = cost_curve(self.reduced_, k_max, self.n_init, self.random_state, self.rule,
                                       self.tol, self.progress)
         self.n_clusters_ = self.cost_curve_.natural_k if self.n_clusters is None else self.n_clusters
+        try:
+            self.data_period_ = data_period(self.training_.split(self.reduced_))
+        except ParameterError:  # not periodic in shape space (e.g. unaligned travel): no period
+            self.data_period_ = None
+        return self._fit_clusters()
+
+    def _fit_clusters(self) -> "MotionModel":
+        """Steps 5-7 at ``n_clusters_``: patches, Markov chain, cycle and its period."""
         self.csspdm_ = CSSPDM(self.n_clusters_, self.fuzziness, self.bound, n_init=self.n_init,
                               random_state=self.random_state).fit(self.reduced_)
         self.labels_ = self.csspdm_.labels_
         self.chain_ = MarkovChain(self.n_clusters_).fit(self.training_.split(self.labels_))
         self.cycle_ = self.chain_.dominant_cycle()
         self.cycle_period_frames_ = self.chain_.cycle_period(self.cycle_)
-        self.data_period_ = data_period(self.training_.split(self.reduced_))
         return self
+
+    def with_clusters(self, k: int) -> "MotionModel":
+        """A copy refitted at k clusters, reusing this fit's PDM and cost curve (steps 1-4)."""
+        check_range("k", k, 1, self.training_.n_frames, integer=True)
+        other = copy.copy(self)
+        other.n_clusters = other.n_clusters_ = k
+        return other._fit_clusters()
+
+    def period_error(self) -> float:
+        """(model cycle period - data period) / data period; NaN when the data have no period."""
+        if self.data_period_ is None:
+            return float("nan")
+        return (self.cycle_period_frames_ - self.data_period_.frames) / self.data_period_.frames
 
     # --- playback ---------------------------------------------------------------------
 
@@ -141,6 +164,6 @@ class MotionModel:
             "n_modes": int(self.pdm_.n_modes_),
             "cycle": [int(s) for s in self.cycle_],
             "cycle_period_frames": round(float(self.cycle_period_frames_), 3),
-            "data_period_frames": int(self.data_period_.frames),
+            "data_period_frames": None if self.data_period_ is None else int(self.data_period_.frames),
             "frame_time": float(self.frame_time_),
         }

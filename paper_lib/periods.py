@@ -71,3 +71,19 @@ def data_period(sequences, min_period: int = 36, max_fraction: float = 0.75,
         raise ParameterError("no periodicity found: the autocorrelation has no peak in the allowed lags")
     best = r[peaks].max()
     return PeriodEstimate(frames=int(peaks[r[peaks] >= peak_ratio * best][0]), lags=lags, autocorrelation=r)
+
+
+def gait_onset(motion, fraction: float = 0.8, window: float = 0.25) -> int:
+    """First frame from which the root's horizontal speed stays above ``fraction`` of the
+    steady speed (the median over the second half of the trial), smoothed over ``window``
+    seconds. Frames before it are the start-up (standing, first steps)."""
+    check_range("fraction", fraction, 0, 1, low_open=True, high_open=True)
+    xz = motion.positions[:, 0, [0, 2]]
+    step = np.linalg.norm(np.diff(xz, axis=0), axis=1) / motion.frame_time
+    speed = np.r_[step[0], step]
+    w = max(1, int(round(window / motion.frame_time)))
+    box = np.ones(w)
+    speed = np.convolve(speed, box, mode="same") / np.convolve(np.ones_like(speed), box, mode="same")
+    steady = np.median(speed[len(speed) // 2:])
+    slow = np.flatnonzero(speed[: len(speed) - w] < fraction * steady)
+    return int(slow[-1] + 1) if len(slow) else 0

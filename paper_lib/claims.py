@@ -1,0 +1,208 @@
+"""The paper's claims 1-7 as tests on fitted models (see ../shared/paper/READING.md).
+
+Each function returns a :class:`Claim`: what was tested, the paper's number, ours, a
+verdict ("holds", "partly", "does not hold") and the evidence. The thresholds that turn
+numbers into verdicts are parameters with the defaults stated in each docstring.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .periods import gait_onset
+from .playback import bone_length_error
+
+HOLDS, PARTLY, FAILS = "holds", "partly", "does not hold"
+
+
+@dataclass(frozen=True)
+class Claim:
+    number: int
+    statement: str
+    test: str
+    paper: str
+    ours: str
+    verdict: str
+    evidence: dict
+
+    def __str__(self):
+        lines = [f"Claim {self.number}: {self.statement}", f"  test:    {self.test}",
+                 f"  paper:   {self.paper}", f"  ours:    {self.ours}", f"  verdict: {self.verdict}"]
+        lines += [f"    {k}: {v}" for k, v in self.evidence.items()]
+        return "\n".join(lines)
+
+
+def _r(x, nd=3):
+    return float(np.round(x, nd))
+
+
+def natural_k(run, walk, paper=(25, 30), tolerance=0.2) -> Claim:
+    """Claim 1. Holds when both natural k are within ``tolerance`` (20%) of the paper's and
+    the walk's is larger; partly when only the ordering holds."""
+    kr, kw = run.cost_curve_.natural_k, walk.cost_curve_.natural_k
+    close = all(abs(o - p) <= tolerance * p for o, p in ((kr, paper[0]), (kw, paper[1])))
+    verdict = HOLDS if close and kw > kr else PARTLY if kw > kr or close else FAILS
+    gain = lambda m, k: _r((m.cost_curve_.costs[k - 1] - m.cost_curve_.costs[k]) / m.cost_curve_.costs[0], 5)
+    return Claim(1, "natural number of clusters: run 25, walk 30 (walk more, for its start-up)",
+                 f"cost-curve rule '{run.cost_curve_.rule}', tol {run.cost_curve_.tol:.0%} of cost(1)",
+                 f"run {paper[0]}, walk {paper[1]}", f"run {kr}, walk {kw}", verdict,
+                 {"gain of cluster k+1 at the paper's k (fraction of cost(1))":
+                      f"run {gain(run, paper[0])}, walk {gain(walk, paper[1])}",
+                  "cost(paper's k) / cost(1)":
+                      f"run {_r(run.cost_curve_.cost_at(paper[0]) / run.cost_curve_.costs[0], 4)}, "
+                      f"walk {_r(walk.cost_curve_.cost_at(paper[1]) / walk.cost_curve_.costs[0], 4)}"})
+
+
+def _self_stats(m):
+    """Self-transition probabilities of the states that are occupied and left at least once
+    (a dead end's p_ii = 1 is a convention, not a measurement)."""
+    states = [s for s in np.flatnonzero(m.chain_.occupancy_ > 0) if s not in m.chain_.dead_ends_]
+    d = np.diag(m.chain_.transitions_)[states]
+    return d, float(np.mean(d))
+
+
+def diagonal_dominance(run, walk) -> Claim:
+    """Claim 2. Holds when every occupied state of both chains has p_ii > 1/2 (so p_ii
+    exceeds the rest of its row) and the walk's mean p_ii exceeds the run's."""
+    (dr, mr), (dw, mw) = _self_stats(run), _self_stats(walk)
+    dominant = bool(dr.min() > 0.5 and dw.min() > 0.5)
+    walk_higher = mw > mr
+    verdict = HOLDS if dominant and walk_higher else PARTLY if dominant or walk_higher else FAILS
+    return Claim(2, "both matrices diagonal-dominant; the walk's self-transitions higher than the run's",
+                 "p_ii over occupied states that are left at least once, at each model's k",
+                 "strong diagonal, darker for the walk",
+                 f"mean p_ii run {mr:.3f} (k={run.n_clusters_}), walk {mw:.3f} (k={walk.n_clusters_})",
+                 verdict, {"min p_ii": f"run {dr.min():.3f}, walk {dw.min():.3f}",
+                           "mean frames per visit 1/(1-p_ii)":
+                               f"run {np.mean(1 / (1 - dr)):.2f}, walk {np.mean(1 / (1 - dw)):.2f}",
+                           "dead ends (left out)": f"run {list(run.chain_.dead_ends_)}, walk {list(walk.chain_.dead_ends_)}"})
+
+
+def startup_states(walk, majority=0.5) -> tuple[int, ...]:
+    """Clusters off the cycle most of whose frames (> ``majority``) come before gait onset."""
+    onset = gait_onset(walk.motions_[0])
+    first = walk.training_.split(walk.labels_)[0]
+    states = []
+    for s in range(walk.n_clusters_):
+        frames = np.flatnonzero(first == s)
+        if s not in walk.cycle_ and len(frames) and np.mean(frames < onset) > majority:
+            states.append(s)
+    return tuple(states)
+
+
+def reach_dom_of(model, state) -> bool:
+    """Whether the argmax path from ``state`` ends on the model's dominant cycle."""
+    return set(model.chain_.highest_probability_path(int(state)).cycle) == set(model.cycle_)
+
+
+def self_starting(walk, quickly=3) -> Claim:
+    """Claim 3. Holds when every start reaches a cycle (none a dead end) and every
+    start-up state reaches the dominant cycle within ``quickly`` (3) transitions."""
+    paths = walk.chain_.paths()
+    reach_cycle = sum(bool(p.cycle) for p in paths)
+    on_dominant = sum(set(p.cycle) == set(walk.cycle_) for p in paths)
+    starts = startup_states(walk)
+    steps = {s: len(walk.chain_.highest_probability_path(s).transient) for s in starts}
+    dwell = walk.chain_.dwell_times()
+    frames = [float(dwell[list(walk.chain_.highest_probability_path(s).transient)].sum()) for s in starts]
+    reach_dom = all(reach_dom_of(walk, s) for s in starts)
+    fast = bool(starts) and reach_dom and max(steps.values()) <= quickly
+    verdict = HOLDS if reach_cycle == len(paths) and fast else PARTLY if reach_cycle == len(paths) else FAILS
+    return Claim(3, "from any start the argmax (j != i) path reaches a cycle; from the walk's start-up quickly",
+                 f"paths from every occupied state; start-up = off-cycle clusters mostly before gait onset "
+                 f"(frame {gait_onset(walk.motions_[0])})",
+                 "self-starting; quickly onto the circular region",
+                 f"{reach_cycle}/{len(paths)} starts reach a cycle, {on_dominant}/{len(paths)} the dominant one; "
+                 f"start-up states {list(starts)} need {list(steps.values())} transitions",
+                 verdict, {"expected frames before the dominant cycle, per start-up state": [_r(f, 1) for f in frames],
+                           "start-up states on another cycle": [s for s in starts if not reach_dom_of(walk, s)],
+                           "cycle": list(walk.cycle_), "dead ends": list(walk.chain_.dead_ends_)})
+
+
+def period(models: dict, tolerance=0.1) -> Claim:
+    """Claim 4. Holds when at the natural k every model's cycle period is within
+    ``tolerance`` (10%) of the data's period; partly when some are."""
+    rows, ok = {}, []
+    for label, m in models.items():
+        twice = m.with_clusters(2 * m.n_clusters_)
+        ok.append(abs(m.period_error()) <= tolerance)
+        rows[label] = (f"data {m.data_period_.frames} fr; model at k={m.n_clusters_}: "
+                       f"{m.cycle_period_frames_:.1f} fr ({m.period_error():+.1%}); at 2k={twice.n_clusters_}: "
+                       f"{twice.cycle_period_frames_:.1f} fr ({twice.period_error():+.1%})")
+    verdict = HOLDS if all(ok) else PARTLY if any(ok) else FAILS
+    return Claim(4, "with the natural k the cycle's period equals the training motion's period",
+                 f"sum of 1/(1-p_ii) on the cycle vs autocorrelation period of b(t); within {tolerance:.0%}",
+                 "equal", f"{sum(ok)}/{len(ok)} models within {tolerance:.0%}", verdict, rows)
+
+
+def key_frame_spacing(model) -> float:
+    """Coefficient of variation of the distances between consecutive key frames on the cycle
+    (NaN without a cycle of two or more states)."""
+    if len(model.cycle_) < 2:
+        return float("nan")
+    K = model.key_frames()
+    d = np.linalg.norm(np.roll(K, -1, axis=0) - K, axis=1)
+    return float(d.std() / d.mean())
+
+
+def too_many_clusters(model, ks=None) -> Claim:
+    """Claim 5. Sweeps k from 5 to 3x the natural k. Holds when the key-frame spacing gets
+    more unequal as k grows (Spearman rho > 0) and some k > 2x natural gives a cycle of
+    1.5x the data period or more; partly when one of the two is seen."""
+    from scipy.stats import spearmanr
+
+    k0 = model.n_clusters_
+    ks = list(ks or range(5, 3 * k0 + 1))
+    fits = [model.with_clusters(k) for k in ks]
+    cv = np.array([key_frame_spacing(f) for f in fits])
+    ratio = np.array([f.cycle_period_frames_ / f.data_period_.frames for f in fits])
+    has = np.isfinite(cv)
+    rho = float(spearmanr(np.array(ks)[has], cv[has]).statistic)
+    beyond = (np.array(ks) > 2 * k0) & np.isfinite(ratio)
+    multiple = bool(np.any(ratio[beyond] >= 1.5))
+    verdict = HOLDS if rho > 0 and multiple else PARTLY if rho > 0 or multiple else FAILS
+    return Claim(5, "too many clusters: unequal key-frame spacing (jerky); above 2x natural k, multiples of the period",
+                 f"k = {ks[0]}..{ks[-1]}: spacing CV of key frames, cycle period / data period",
+                 "jerky above the natural k; multiples of the period above 2x",
+                 f"spacing CV vs k: Spearman rho {rho:+.2f}; max period ratio above 2k: "
+                 f"{ratio[beyond].max() if beyond.any() else float('nan'):.2f}",
+                 verdict, {"k without a cycle": [k for k, c in zip(ks, has) if not c], "k": ks, "spacing CV": [_r(c, 2) for c in cv], "period ratio": [_r(r, 2) for r in ratio]})
+
+
+def walk_cycle(walk, paper=(19, 30)) -> Claim:
+    """Claim 6. Holds when most (> half) of the off-cycle clusters are start-up clusters
+    and the cycle holds 50-75% of the clusters, as 19 of 30 (63%) does."""
+    k, n_cycle = walk.n_clusters_, len(walk.cycle_)
+    off = [s for s in range(k) if s not in walk.cycle_]
+    starts = startup_states(walk)
+    share = n_cycle / k
+    most = len(off) > 0 and len(starts) > len(off) / 2
+    verdict = HOLDS if most and 0.5 <= share <= 0.75 else PARTLY if most or 0.5 <= share <= 0.75 else FAILS
+    return Claim(6, "walk: 19 of the 30 clusters lie on the cycle; most of the other 11 model the start-up",
+                 "cycle length; off-cycle clusters whose frames are mostly before gait onset",
+                 f"{paper[0]} of {paper[1]} on the cycle", f"{n_cycle} of {k} on the cycle; "
+                 f"{len(starts)} of the {len(off)} others are start-up", verdict,
+                 {"off-cycle": off, "start-up": list(starts)})
+
+
+def projection_reduces_deformity(model) -> Claim:
+    """Claim 7. Plays the cycle (key frames linearly interpolated at the model's timing) and
+    measures bone-length error and distance to the nearest patch before and after projecting
+    each frame to the closest allowable shape. Holds when both fall; partly when one does."""
+    raw = model.playback(project=False)
+    projected = model.csspdm_.closest_allowable(raw)[0]
+    before, after = model.deformity(raw), model.deformity(projected)
+    m0 = model.motions_[0]
+    keys = float(bone_length_error(model.poses(model.key_frames()), m0.parents, m0.bone_lengths()).mean())
+    train = float(bone_length_error(model.poses(model.reduced_), m0.parents, m0.bone_lengths()).mean())
+    falls = [after[k] < before[k] for k in before]
+    verdict = HOLDS if all(falls) else PARTLY if any(falls) else FAILS
+    return Claim(7, "interpolated frames deviate from the model; projection into the constrained space reduces it",
+                 f"{len(raw)} interpolated frames of one cycle, before and after projection",
+                 "slight deformities, reduced by projection",
+                 f"bone-length error {before['bone_length_error']:.4f} -> {after['bone_length_error']:.4f}; "
+                 f"distance to model {before['distance_to_model']:.3f} -> {after['distance_to_model']:.3f}",
+                 verdict, {"bone-length error of the key frames": f"{keys:.4f}",
+                           "bone-length error of the training frames in the PDM": f"{train:.4f}"})

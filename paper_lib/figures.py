@@ -1,0 +1,239 @@
+"""The paper's figures, one function each, and a deterministic figure writer.
+
+Each ``figNN_*`` function takes fitted models and returns a matplotlib Figure; ``publish``
+writes it to ``figures/`` (or ``$PAPER_LIB_FIGURES_DIR``) as PNG and SVG with no
+timestamps or software strings, so the files are byte-identical from run to run.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.rcParams.update({"svg.hashsalt": "paper_lib", "figure.dpi": 100, "savefig.dpi": 100,
+                            "font.size": 9, "axes.titlesize": 10})
+
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.patches import Polygon  # noqa: E402
+
+from .render import render_strip, render_trajectory  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+FIGURES_ENV = "PAPER_LIB_FIGURES_DIR"
+FORMATS = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
+
+
+def figures_dir() -> Path:
+    return Path(os.environ.get(FIGURES_ENV) or ROOT / "figures")
+
+
+def publish(fig, name: str):
+    """Write ``name``.png and ``name``.svg (to a temporary file, then renamed) and return fig."""
+    out = figures_dir()
+    out.mkdir(parents=True, exist_ok=True)
+    for fmt, metadata in FORMATS.items():
+        with tempfile.NamedTemporaryFile(dir=out, prefix=f".{name}.", suffix=f".{fmt}", delete=False) as tmp:
+            fig.savefig(tmp, format=fmt, metadata=metadata)
+        os.replace(tmp.name, out / f"{name}.{fmt}")
+    plt.close(fig)
+    return fig
+
+
+def _image_axes(ax, image, title=None):
+    ax.imshow(image, interpolation="nearest")
+    ax.set_axis_off()
+    if title:
+        ax.set_title(title, loc="left")
+
+
+def _strip_labels(ax, labels):
+    n = len(labels)
+    for i, text in enumerate(labels):
+        ax.text((i + 0.5) / n, -0.02, text, transform=ax.transAxes, ha="center", va="top", fontsize=8)
+
+
+def _strip_figure(rows):
+    """rows: (title, image, labels) per row, stacked."""
+    widths = max(img.shape[1] for _, img, _ in rows)
+    height = sum(img.shape[0] + 60 for _, img, _ in rows)
+    fig, axes = plt.subplots(len(rows), 1, figsize=(widths / 100, height / 100), squeeze=False)
+    for ax, (title, image, labels) in zip(axes[:, 0], rows):
+        _image_axes(ax, image, title)
+        _strip_labels(ax, labels)
+    fig.subplots_adjust(left=0.01, right=0.99, top=0.95, bottom=0.04, hspace=0.35)
+    return fig
+
+
+# --- Figures 2, 3: the training motions ---------------------------------------------------
+
+def fig_training_strip(motion, n_poses=8, title=""):
+    """Figures 2 and 3: poses sampled evenly through a trial."""
+    idx = np.linspace(0, motion.n_frames - 1, n_poses).round().astype(int)
+    image = render_strip(motion.positions[idx], motion.parents, motion.names)
+    return _strip_figure([(title, image, [f"{i * motion.frame_time:.2f} s" for i in idx])])
+
+
+# --- Figures 4, 5: the linear PDM ---------------------------------------------------------
+
+def fig04_spectrum(models: dict, n_show=15):
+    """Figure 4 (lost): eigenvalue spectrum and cumulative variance of the linear PDMs."""
+    fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.4))
+    for (label, m), marker in zip(models.items(), "osd^"):
+        frac = m.pdm_.spectrum_ / m.pdm_.spectrum_.sum()
+        modes = np.arange(1, n_show + 1)
+        a.semilogy(modes, frac[:n_show], marker=marker, ms=4, label=label)
+        b.plot(modes, np.cumsum(frac)[:n_show], marker=marker, ms=4,
+               label=f"{label}: t = {m.pdm_.n_modes_}")
+    a.set(xlabel="mode j", ylabel="lambda_j / sum lambda", title="(a) eigenvalue spectrum")
+    kept = next(iter(models.values())).variance_kept
+    b.axhline(kept, color="k", lw=0.8, ls="--")
+    b.text(n_show, kept, f"variance kept {kept:.0%}", ha="right", va="bottom", fontsize=8)
+    b.set(xlabel="modes kept t", ylabel="cumulative variance", title="(b) variance kept", ylim=(0, 1.02))
+    a.legend(fontsize=8)
+    b.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    return fig
+
+
+def fig05_modes(model, n_modes=3, steps=(-3, -1.5, 0, 1.5, 3), title=""):
+    """Figure 5 (lost): the main linear modes, each from -3 to +3 sqrt(lambda_j)."""
+    m0 = model.motions_[0]
+    rows = []
+    for j in range(min(n_modes, model.pdm_.n_modes_)):
+        B = np.zeros((len(steps), model.pdm_.n_modes_))
+        B[:, j] = np.array(steps) * np.sqrt(model.pdm_.eigenvalues_[j])
+        image = render_strip(model.poses(B), m0.parents, m0.names)
+        share = model.pdm_.eigenvalues_[j] / model.pdm_.spectrum_.sum()
+        rows.append((f"{title} mode {j + 1} ({share:.0%} of the variance)", image,
+                     [f"{s:+g} sqrt(lambda)" if s else "mean" for s in steps]))
+    return _strip_figure(rows)
+
+
+# --- Figure 6: cost curves ----------------------------------------------------------------
+
+def fig06_cost_curves(models: dict, paper_k: dict):
+    """Figure 6: k-means cost against k, natural k (our rule) and the paper's k marked."""
+    fig, axes = plt.subplots(2, len(models), figsize=(4 * len(models), 5.6), squeeze=False, sharex=True)
+    for col, (label, m) in enumerate(models.items()):
+        c = m.cost_curve_
+        ax, gx = axes[0, col], axes[1, col]
+        ax.plot(c.ks, c.costs / c.costs[0], "k.-", ms=3)
+        ax.axvline(c.natural_k, color="C3", lw=1.2, label=f"natural k (rule) = {c.natural_k}")
+        if label in paper_k:
+            ax.axvline(paper_k[label], color="C0", lw=1.2, ls="--", label=f"paper's k = {paper_k[label]}")
+        ax.set(yscale="log", title=f"{label}: cost", ylabel="cost(k) / cost(1)")
+        ax.legend(fontsize=8)
+        gx.bar(c.ks[:-1], c.gains / c.costs[0], width=0.8, color="0.6")
+        gx.axhline(c.tol, color="C3", lw=1, ls=":", label=f"tol = {c.tol:.0%} of cost(1)")
+        gx.axvline(c.natural_k, color="C3", lw=1.2)
+        gx.set(yscale="log", xlabel="k", ylabel="gain(k) / cost(1)", title="what cluster k+1 buys")
+        gx.legend(fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+# --- Figure 7 and Figure 1: the CSSPDM ----------------------------------------------------
+
+def fig07_constraints(models: dict):
+    """Figure 7: reduced data (modes 1, 2) with every cluster's bounds as a rectangle."""
+    fig, axes = plt.subplots(1, len(models), figsize=(4.6 * len(models), 4.2), squeeze=False)
+    for ax, (label, m) in zip(axes[0], models.items()):
+        B = m.reduced_
+        ax.plot(B[:, 0], B[:, 1], ".", ms=2, color="0.55")
+        for k, patch in enumerate(m.csspdm_.patches_):
+            if len(patch.bounds):
+                ax.add_patch(Polygon(patch.corners(), closed=True, fill=False, lw=0.9, color=f"C{k % 10}"))
+        ax.set(title=f"{label}: {m.n_clusters_} clusters", xlabel="b1", ylabel="b2")
+        ax.set_aspect("equal", "datalim")
+    fig.tight_layout()
+    return fig
+
+
+def fig01_csspdm(model, n_patches=6, title=""):
+    """Figure 1: the learnt CSSPDM: patch means with +-3 sqrt(lambda_1) along the first local
+    mode ghosted behind them, for patches taken in order round the cycle."""
+    m0 = model.motions_[0]
+    cycle = list(model.cycle_) or list(range(model.n_clusters_))
+    chosen = [cycle[i] for i in np.linspace(0, len(cycle) - 1, min(n_patches, len(cycle))).round().astype(int)]
+    B, slots, alpha = [], [], []
+    for slot, s in enumerate(chosen):
+        p = model.csspdm_.patches_[s]
+        for sign, a in ((-1, 0.3), (1, 0.3), (0, 1.0)):
+            B.append(p.mean + (sign * p.bounds[0] * p.modes[0] if len(p.bounds) else 0))
+            slots.append(slot)
+            alpha.append(a)
+    image = render_strip(model.poses(np.array(B)), m0.parents, m0.names, slots=slots, alpha=alpha)
+    return _strip_figure([(title, image, [f"patch {s}" for s in chosen])])
+
+
+# --- Figure 8: trajectory through reduced shape space -------------------------------------
+
+def fig08_trajectory(model, title=""):
+    """Figure 8: the trajectory through the first three modes, with the cycle's key frames."""
+    image = render_trajectory(model.reduced_[:, :3], model.key_frames()[:, :3])
+    fig, ax = plt.subplots(figsize=(image.shape[1] / 100, image.shape[0] / 100 + 0.4))
+    _image_axes(ax, image, title)
+    ax.text(0.01, 0.01, "axes b1, b2, b3 (box = data extent); colour: time, dark to light; red: key frames",
+            transform=ax.transAxes, fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+# --- Figure 9: transition matrices ----------------------------------------------------------
+
+def fig09_transitions(models: dict):
+    """Figure 9: transition matrices as grey-scale images (dark = probable), in the
+    k-means numbering as in the paper, and with states ordered along the cycle."""
+    fig, axes = plt.subplots(2, len(models), figsize=(3.6 * len(models), 7), squeeze=False)
+    for col, (label, m) in enumerate(models.items()):
+        P = m.chain_.transitions_
+        order = m.chain_.cycle_order(m.cycle_)
+        for row, (mat, what) in enumerate(((P, "cluster ids"), (P[np.ix_(order, order)], "ordered along the cycle"))):
+            ax = axes[row, col]
+            ax.imshow(mat, cmap="gray_r", vmin=0, vmax=1, interpolation="nearest")
+            ax.set(title=f"{label}\n{what}", xlabel="C_j at t", ylabel="C_i at t-1")
+            if row == 1:
+                n = len(m.cycle_)
+                ax.plot([-0.5, n - 0.5, n - 0.5, -0.5, -0.5], [-0.5, -0.5, n - 0.5, n - 0.5, -0.5], color="C3", lw=1)
+    fig.tight_layout()
+    return fig
+
+
+# --- Figures 10, 11: key frames of the extracted trajectory -------------------------------
+
+def fig_key_frames(model, title=""):
+    """Figures 10 and 11: the patch means along the highest-probability cycle."""
+    m0 = model.motions_[0]
+    image = render_strip(model.poses(model.key_frames()), m0.parents, m0.names)
+    dwell = model.chain_.dwell_times()[list(model.cycle_)]
+    return _strip_figure([(title, image, [f"C{s}: {d:.0f} fr" for s, d in zip(model.cycle_, dwell)])])
+
+
+# --- Figure 12: the walk's path over its reduced data -------------------------------------
+
+def fig12_path(model, startup_states=(), title=""):
+    """Figure 12: reduced data with the highest-probability path in red: the cycle, and the
+    paths from the start-up states onto it (dashed)."""
+    fig, ax = plt.subplots(figsize=(5.6, 4.8))
+    B = model.reduced_
+    ax.plot(B[:, 0], B[:, 1], "-", lw=0.6, color="0.7", label="training frames")
+    means = np.array([p.mean for p in model.csspdm_.patches_])
+    ax.plot(means[:, 0], means[:, 1], "o", ms=4, color="0.25", label="cluster means")
+    cyc = list(model.cycle_) + list(model.cycle_[:1])
+    ax.plot(means[cyc, 0], means[cyc, 1], "-", color="red", lw=2, label="highest-probability cycle")
+    for i, s in enumerate(startup_states):
+        p = model.chain_.highest_probability_path(int(s))
+        path = list(p.transient) + list(p.cycle[:1])
+        ax.plot(means[path, 0], means[path, 1], "--", color="red", lw=1.2,
+                label="from start-up states" if i == 0 else None)
+    for k, (x, y) in enumerate(means[:, :2]):
+        ax.annotate(str(k), (x, y), textcoords="offset points", xytext=(3, 3), fontsize=7)
+    ax.set(xlabel="b1", ylabel="b2", title=title)
+    ax.set_aspect("equal", "datalim")
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    return fig

@@ -1,0 +1,118 @@
+"""Off-screen 3D renders of bodies and trajectories with pyvista (Figs. 1-3, 5, 8, 10, 11).
+
+Every render uses one fixed camera: a parallel projection from the subject's left (-X,
+looking along +X, Y up), so the CMU subjects walk and run to the right, along +Z. Bones
+are tubes and joints spheres; the left side is blue, the right side orange, the spine
+grey, over a light ground plane at the height of the lowest foot.
+
+pyvista is imported on first use with EGL off-screen rendering
+(``VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow``), which needs Debian's ``libegl1`` and
+``libgl1-mesa-dri`` on a machine with no screen.
+"""
+
+from __future__ import annotations
+
+import os
+
+import numpy as np
+
+SIDE_COLOURS = {"left": "#3b6fb6", "right": "#e08a2c", "centre": "#8c8c8c"}
+JOINT_COLOUR = "#4d4d4d"
+GROUND_COLOUR = "#dcdcdc"
+
+
+def _pyvista():
+    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+    import pyvista as pv
+
+    pv.OFF_SCREEN = True
+    return pv
+
+
+def side_of(name: str) -> str:
+    """'left', 'right' or 'centre' from a CMU joint name (LeftUpLeg, RHipJoint, Spine...)."""
+    if name.startswith(("Left", "L")) and not name.startswith("Lower"):
+        return "left"
+    if name.startswith(("Right", "R")):
+        return "right"
+    return "centre"
+
+
+def _body(pv, pose, parents, names, bone_radius, joint_radius):
+    """Tubes per side and one sphere glyph mesh for the joints of one pose."""
+    meshes = {}
+    for side in SIDE_COLOURS:
+        bones = [(p, j) for j, p in enumerate(parents)
+                 if p >= 0 and side_of(names[j]) == side and np.linalg.norm(pose[j] - pose[p]) > 1e-6]
+        if bones:
+            lines = np.hstack([[2, 2 * i, 2 * i + 1] for i in range(len(bones))])
+            pts = np.array([pose[k] for b in bones for k in b])
+            meshes[side] = pv.PolyData(pts, lines=lines).tube(radius=bone_radius, n_sides=16)
+    joints = pv.PolyData(np.asarray(pose, dtype=float)).glyph(
+        geom=pv.Sphere(radius=joint_radius, theta_resolution=12, phi_resolution=12), scale=False, orient=False)
+    return meshes, joints
+
+
+def render_strip(poses, parents, names, *, slots=None, alpha=None, spacing=16.0, height=360,
+                 width_per_slot=150, bone_radius=0.4, joint_radius=0.6) -> np.ndarray:
+    """Render poses (n, J, 3) side by side along +Z, each centred on its root: an RGB image.
+
+    ``slots`` (one integer per pose, default 0..n-1) puts several poses in one place, and
+    ``alpha`` (one opacity per pose) ghosts some of them: e.g. a patch mean with its
+    +-3 sqrt(lambda_1) extremes behind it.
+    """
+    pv = _pyvista()
+    poses = np.asarray(poses, dtype=float)
+    slots = np.arange(len(poses)) if slots is None else np.asarray(slots, dtype=int)
+    alpha = np.ones(len(poses)) if alpha is None else np.asarray(alpha, dtype=float)
+    n = int(slots.max()) + 1
+    placed = poses.copy()
+    placed[..., [0, 2]] -= poses[:, :1, [0, 2]]
+    placed[..., 2] += slots[:, None] * spacing
+    floor = placed[..., 1].min() - joint_radius
+    top = placed[..., 1].max() + 2
+    plotter = pv.Plotter(off_screen=True, window_size=(int(width_per_slot * n), int(height)))
+    plotter.set_background("white")
+    mid_z = (n - 1) * spacing / 2
+    plotter.add_mesh(pv.Plane(center=(0, floor, mid_z), direction=(0, 1, 0), i_size=(n + 2) * spacing,
+                              j_size=2 * spacing), color=GROUND_COLOUR, lighting=False)
+    for i in np.argsort(-alpha, kind="stable"):  # opaque bodies first, ghosts over them
+        meshes, joints = _body(pv, placed[i], parents, names, bone_radius, joint_radius)
+        for side, mesh in meshes.items():
+            plotter.add_mesh(mesh, color=SIDE_COLOURS[side], opacity=float(alpha[i]), smooth_shading=True)
+        plotter.add_mesh(joints, color=JOINT_COLOUR, opacity=float(alpha[i]), smooth_shading=True)
+    mid_y = (floor + top) / 2
+    # A little from above, so the ground plane shows as a band under the feet.
+    plotter.camera_position = [(-200.0, mid_y + 35.0, mid_z), (0.0, mid_y, mid_z), (0.0, 1.0, 0.0)]
+    plotter.enable_parallel_projection()
+    aspect = width_per_slot * n / height
+    plotter.camera.parallel_scale = max((top - floor) / 2 + 1.5, (n * spacing / 2) / aspect)
+    image = plotter.screenshot(return_img=True)
+    plotter.close()
+    return image
+
+
+def render_trajectory(points, key_points=None, *, size=(900, 700), radius=None) -> np.ndarray:
+    """Render a 3D trajectory (n, 3) as a tube coloured from dark (start) to light (end),
+    with optional key points as red spheres: an RGB image array."""
+    pv = _pyvista()
+    points = np.asarray(points, dtype=float)
+    extent = np.ptp(points, axis=0).max()
+    radius = radius or extent / 150
+    line = pv.lines_from_points(points)
+    line["time"] = np.arange(len(points))
+    plotter = pv.Plotter(off_screen=True, window_size=size)
+    plotter.set_background("white")
+    plotter.add_mesh(line.tube(radius=radius, n_sides=12), scalars="time", cmap="viridis",
+                     show_scalar_bar=False, smooth_shading=True)
+    if key_points is not None:
+        keys = pv.PolyData(np.asarray(key_points, dtype=float)).glyph(
+            geom=pv.Sphere(radius=radius * 3), scale=False, orient=False)
+        plotter.add_mesh(keys, color="#c0392b", smooth_shading=True)
+    box = pv.Box(bounds=np.ravel(np.c_[points.min(axis=0), points.max(axis=0)]))
+    plotter.add_mesh(box.extract_all_edges(), color="#b0b0b0", line_width=1)
+    centre = points.mean(axis=0)
+    plotter.camera_position = [tuple(centre + np.array([1.6, 1.1, 1.9]) * extent), tuple(centre), (0, 0, 1)]
+    image = plotter.screenshot(return_img=True)
+    plotter.close()
+    return image

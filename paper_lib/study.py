@@ -1,0 +1,57 @@
+"""The replication's data sets, the paper's numbers, and cached fits for the notebooks.
+
+Run: CMU 16_35 (a jog already under way, about 1.7 strides in 1.35 s) and, because one
+short trial holds fewer than two strides, 16_35 with 16_46 (the same subject running
+faster) as one two-sequence model. Walk: CMU 16_32, which starts from standing still,
+like the paper's walk with its gait start-up.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from .data import load_trial
+from .model import MotionModel
+
+TRIALS = {"run": ("16_35",), "run_pair": ("16_35", "16_46"), "walk": ("16_32",)}
+LABELS = {"run": "run (16_35)", "run_pair": "run (16_35 + 16_46)", "walk": "walk (16_32)"}
+
+# The paper's own numbers (Bowden 2000, sections 3.2 and 3.4).
+PAPER = {
+    "natural_k": {"run": 25, "walk": 30},
+    "run_model_k_fig10": 15,
+    "walk_cycle_states": 19,
+    "walk_clusters": 30,
+}
+
+
+@lru_cache(maxsize=None)
+def motions(name: str):
+    return tuple(load_trial(t) for t in TRIALS[name])
+
+
+@lru_cache(maxsize=None)
+def model(name: str, **params) -> MotionModel:
+    """The model of data set ``name`` ("run", "run_pair", "walk") fitted with ``params``
+    (MotionModel's documented defaults otherwise), cached for the kernel's lifetime."""
+    return MotionModel(**params).fit(motions(name))
+
+
+@lru_cache(maxsize=None)
+def at_k(name: str, k: int) -> MotionModel:
+    """The default model of ``name`` refitted at k clusters (e.g. the paper's k)."""
+    return model(name).with_clusters(k)
+
+
+def describe(name: str) -> str:
+    """One line per trial of a data set: frames, duration, rate, gait onset; then the data period."""
+    from .periods import gait_onset
+
+    lines = []
+    for t, m in zip(TRIALS[name], motions(name)):
+        lines.append(f"{t}: {m.n_frames} frames, {m.n_frames * m.frame_time:.2f} s at {m.fps:.0f} fps, "
+                     f"steady gait from frame {gait_onset(m)}")
+    mod = model(name)
+    lines.append(f"{LABELS[name]}: data period {mod.data_period_.frames} frames "
+                 f"({mod.data_period_.seconds(mod.frame_time_):.3f} s)")
+    return "\n".join(lines)
