@@ -18,6 +18,7 @@ dependencies:
       - tqdm==4.70.1
       - imageio==2.38.2
       - jupyterlab==4.6.7
+      - ipywidgets==8.1.9
       - ipykernel==7.4.0
       - nbval==0.11.0
       - pytest==9.2.0

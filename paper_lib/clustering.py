@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from sklearn.cluster import KMeans
-from tqdm.auto import tqdm
+from tqdm import tqdm
 
 from .errors import ParameterError
 from .validation import as_data_matrix, check_range

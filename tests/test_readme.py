@@ -1,0 +1,19 @@
+"""The README's results can never go stale: they are the notebooks' own outputs."""
+import json
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+README = (ROOT / "README.md").read_text()
+
+
+def test_readme_claims_table_is_the_claims_notebook_output():
+    nb = json.loads((ROOT / "notebooks" / "08_claims.ipynb").read_text())
+    table = "".join(nb["cells"][-1]["outputs"][0]["data"]["text/markdown"]).strip()
+    assert table in README
+
+
+def test_gallery_shows_every_figure():
+    for png in sorted((ROOT / "figures").glob("*.png")):
+        assert f"(figures/{png.name})" in README, png.name
+    for n in range(1, 13):
+        assert f"figures/fig{n:02d}_" in README
