@@ -1,4 +1,4 @@
-"""Command line: ``python -m paper_lib {fetch,fit,figures} ...``.
+"""Command line: ``python -m paper_lib {fetch,fit,figures,synthesize} ...``.
 
 Errors the user can cause print one line (``paper_lib: error: ...``) and exit with status 2;
 no traceback.
@@ -34,18 +34,49 @@ def resolve_motions(items, fps=None):
     return [m.resample(fps) for m in motions] if fps else motions
 
 
-def _fit(args):
+def _model(args, progress):
     from .model import MotionModel
 
-    model = MotionModel(alignment=args.alignment, variance_kept=args.variance_kept, n_clusters=args.k,
-                        k_max=args.k_max, random_state=args.seed, fps=args.fps,
-                        progress=not args.json).fit(resolve_motions(args.motions))
-    summary = model.summary()
+    return MotionModel(alignment=args.alignment, variance_kept=args.variance_kept, n_clusters=args.k,
+                       k_max=args.k_max, random_state=args.seed, fps=args.fps,
+                       progress=progress).fit(resolve_motions(args.motions))
+
+
+def _fit(args):
+    summary = _model(args, progress=not args.json).summary()
     if args.json:
         print(json.dumps(summary))
         return
     for key, value in summary.items():
         print(f"{key:>20}: {value}")
+
+
+def _synthesize(args):
+    from .render import render_animation
+    from .synthesis import save_positions, synthesize
+
+    out = Path(args.out)
+    if out.suffix.lower() not in (".gif", ".npz", ".csv"):
+        raise PaperLibError(f"--out {out}: expected a .gif, .npz or .csv file name")
+    if not out.parent.is_dir():
+        raise PaperLibError(f"--out {out}: directory {out.parent} does not exist")
+    if not args.seconds > 0:
+        raise PaperLibError(f"--seconds must be positive, got {args.seconds}")
+    model = _model(args, progress=True)
+    n = max(1, int(round(args.seconds / model.frame_time_)))
+    B = synthesize(model, n, mode=args.mode, random_state=args.seed)
+    m0 = model.motions_[0]
+    print(f"model: {model.n_clusters_} clusters, cycle of {len(model.cycle_)}, period "
+          f"{model.cycle_period_frames_:.1f} frames (data: "
+          f"{model.data_period_.frames if model.data_period_ else 'none'}); {n} frames, mode {args.mode}",
+          file=sys.stderr)
+    if out.suffix.lower() == ".gif":
+        step = max(1, int(round(1.0 / (args.gif_fps * model.frame_time_))))
+        render_animation(out, model.poses(B[::step]), m0.parents, m0.names, fps=1.0 / (step * model.frame_time_),
+                         progress=True)
+    else:
+        save_positions(out, model.poses(B), m0.names, m0.parents, model.frame_time_)
+    print(out)
 
 
 def _figures(args):
@@ -82,27 +113,47 @@ def _figures(args):
         print(f" {time.perf_counter() - start:.1f} s")
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="python -m paper_lib", description=(
-        "Bowden (2000), Learning Statistical Models of Human Motion: fetch the CMU data, fit the "
-        "model, regenerate the figures."))
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+class _Parser(argparse.ArgumentParser):
+    """argparse with one-line errors (no usage block), exit status 2."""
 
-    p = sub.add_parser("fetch", help="fetch and verify registered trials (all by default)")
-    p.add_argument("trials", nargs="*", metavar="TRIAL", help="trial ids from data/trials.tsv, e.g. 16_32")
-    p.set_defaults(run=_fetch)
+    def error(self, message):
+        self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
 
-    p = sub.add_parser("fit", help="fit the model to one or more trials/BVH files and print its key numbers")
+
+def _model_options(p):
     p.add_argument("motions", nargs="+", metavar="TRIAL_OR_BVH_PATH",
                    help="trial ids from data/trials.tsv or BVH paths; several make one model of several sequences")
-    p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--alignment", default="root-horizontal", choices=["none", "root-horizontal", "procrustes"])
     p.add_argument("--variance-kept", type=float, default=0.95, help="variance kept by the linear PDM (default 0.95)")
     p.add_argument("--k", type=int, default=None, help="number of clusters (default: the natural k)")
     p.add_argument("--k-max", type=int, default=40, help="largest k of the cost curve (default 40)")
     p.add_argument("--fps", type=float, default=None, help="resample to this frame rate first")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="python -m paper_lib", description=(
+        "Bowden (2000), Learning Statistical Models of Human Motion: fetch the CMU data, fit the "
+        "model, regenerate the figures."))
+    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND", parser_class=_Parser)
+
+    p = sub.add_parser("fetch", help="fetch and verify registered trials (all by default)")
+    p.add_argument("trials", nargs="*", metavar="TRIAL", help="trial ids from data/trials.tsv, e.g. 16_32")
+    p.set_defaults(run=_fetch)
+
+    p = sub.add_parser("fit", help="fit the model to one or more trials/BVH files and print its key numbers")
+    _model_options(p)
+    p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_fit)
+
+    p = sub.add_parser("synthesize", help="generate new motion from a fitted model (.gif, .npz or .csv)")
+    _model_options(p)
+    p.add_argument("--seconds", type=float, default=10.0, help="length of the motion (default 10)")
+    p.add_argument("--out", required=True, help="output file: .gif animation, or .npz/.csv joint positions")
+    p.add_argument("--mode", choices=["cycle", "sample"], default="cycle",
+                   help="cycle: the highest-probability cycle; sample: a random walk of the chain (default cycle)")
+    p.add_argument("--gif-fps", type=float, default=20.0, help="frame rate of a .gif (default 20)")
+    p.set_defaults(run=_synthesize)
 
     p = sub.add_parser("figures", help="execute every notebook in place, writing figures/")
     p.add_argument("notebooks", nargs="*", metavar="NOTEBOOK", help="only these notebooks")

@@ -98,7 +98,9 @@ class MotionModel:
                                       self.tol, self.progress)
         self.n_clusters_ = self.cost_curve_.natural_k if self.n_clusters is None else self.n_clusters
         try:
-            self.data_period_ = data_period(self.training_.split(self.reduced_))
+            # 0.3 s is shorter than any human stride, at whatever frame rate.
+            min_period = max(2, int(round(0.3 / self.frame_time_)))
+            self.data_period_ = data_period(self.training_.split(self.reduced_), min_period=min_period)
         except ParameterError:  # not periodic in shape space (e.g. unaligned travel): no period
             self.data_period_ = None
         return self._fit_clusters()

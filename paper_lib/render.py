@@ -13,8 +13,12 @@ pyvista is imported on first use with EGL off-screen rendering
 from __future__ import annotations
 
 import os
+import tempfile
+from pathlib import Path
 
 import numpy as np
+
+from .errors import ParameterError
 
 SIDE_COLOURS = {"left": "#3b6fb6", "right": "#e08a2c", "centre": "#8c8c8c"}
 JOINT_COLOUR = "#4d4d4d"
@@ -53,6 +57,35 @@ def _body(pv, pose, parents, names, bone_radius, joint_radius):
     return meshes, joints
 
 
+def _scene(pv, n_slots, floor, top, spacing, height, width_per_slot):
+    """A plotter with the ground plane and the fixed side camera for ``n_slots`` places."""
+    plotter = pv.Plotter(off_screen=True, window_size=(int(width_per_slot * n_slots), int(height)))
+    plotter.set_background("white")
+    mid_z = (n_slots - 1) * spacing / 2
+    plotter.add_mesh(pv.Plane(center=(0, floor, mid_z), direction=(0, 1, 0), i_size=(n_slots + 2) * spacing,
+                              j_size=2 * spacing), color=GROUND_COLOUR, lighting=False)
+    mid_y = (floor + top) / 2
+    # A little from above, so the ground plane shows as a band under the feet.
+    plotter.camera_position = [(-200.0, mid_y + 35.0, mid_z), (0.0, mid_y, mid_z), (0.0, 1.0, 0.0)]
+    plotter.enable_parallel_projection()
+    aspect = width_per_slot * n_slots / height
+    plotter.camera.parallel_scale = max((top - floor) / 2 + 1.5, (n_slots * spacing / 2) / aspect)
+    return plotter
+
+
+def _add_body(plotter, meshes, joints, opacity=1.0):
+    actors = {side: plotter.add_mesh(mesh, color=SIDE_COLOURS[side], opacity=opacity, smooth_shading=True)
+              for side, mesh in meshes.items()}
+    actors["joints"] = plotter.add_mesh(joints, color=JOINT_COLOUR, opacity=opacity, smooth_shading=True)
+    return actors
+
+
+def _root_centred(poses):
+    placed = np.array(poses, dtype=float)
+    placed[..., [0, 2]] -= placed[:, :1, [0, 2]]
+    return placed
+
+
 def render_strip(poses, parents, names, *, slots=None, alpha=None, spacing=16.0, height=360,
                  width_per_slot=150, bone_radius=0.4, joint_radius=0.6) -> np.ndarray:
     """Render poses (n, J, 3) side by side along +Z, each centred on its root: an RGB image.
@@ -62,34 +95,51 @@ def render_strip(poses, parents, names, *, slots=None, alpha=None, spacing=16.0,
     +-3 sqrt(lambda_1) extremes behind it.
     """
     pv = _pyvista()
-    poses = np.asarray(poses, dtype=float)
     slots = np.arange(len(poses)) if slots is None else np.asarray(slots, dtype=int)
     alpha = np.ones(len(poses)) if alpha is None else np.asarray(alpha, dtype=float)
-    n = int(slots.max()) + 1
-    placed = poses.copy()
-    placed[..., [0, 2]] -= poses[:, :1, [0, 2]]
+    placed = _root_centred(poses)
     placed[..., 2] += slots[:, None] * spacing
-    floor = placed[..., 1].min() - joint_radius
-    top = placed[..., 1].max() + 2
-    plotter = pv.Plotter(off_screen=True, window_size=(int(width_per_slot * n), int(height)))
-    plotter.set_background("white")
-    mid_z = (n - 1) * spacing / 2
-    plotter.add_mesh(pv.Plane(center=(0, floor, mid_z), direction=(0, 1, 0), i_size=(n + 2) * spacing,
-                              j_size=2 * spacing), color=GROUND_COLOUR, lighting=False)
+    plotter = _scene(pv, int(slots.max()) + 1, placed[..., 1].min() - joint_radius, placed[..., 1].max() + 2,
+                     spacing, height, width_per_slot)
     for i in np.argsort(-alpha, kind="stable"):  # opaque bodies first, ghosts over them
-        meshes, joints = _body(pv, placed[i], parents, names, bone_radius, joint_radius)
-        for side, mesh in meshes.items():
-            plotter.add_mesh(mesh, color=SIDE_COLOURS[side], opacity=float(alpha[i]), smooth_shading=True)
-        plotter.add_mesh(joints, color=JOINT_COLOUR, opacity=float(alpha[i]), smooth_shading=True)
-    mid_y = (floor + top) / 2
-    # A little from above, so the ground plane shows as a band under the feet.
-    plotter.camera_position = [(-200.0, mid_y + 35.0, mid_z), (0.0, mid_y, mid_z), (0.0, 1.0, 0.0)]
-    plotter.enable_parallel_projection()
-    aspect = width_per_slot * n / height
-    plotter.camera.parallel_scale = max((top - floor) / 2 + 1.5, (n * spacing / 2) / aspect)
+        _add_body(plotter, *_body(pv, placed[i], parents, names, bone_radius, joint_radius), float(alpha[i]))
     image = plotter.screenshot(return_img=True)
     plotter.close()
     return image
+
+
+def render_animation(path, poses, parents, names, fps: float, *, height=360, width=300, bone_radius=0.4,
+                     joint_radius=0.6, progress=False):
+    """Write an animated GIF of poses (n, J, 3), root-centred, with the strip's camera.
+
+    One plotter (ground, camera, lights) is reused; each frame's body replaces the last. The
+    file is written to a temporary name, then renamed.
+    """
+    import imageio.v3 as iio
+    from tqdm import tqdm
+
+    pv = _pyvista()
+    path = Path(path)
+    if path.suffix.lower() != ".gif":
+        raise ParameterError(f"{path}: animations are written as .gif")
+    placed = _root_centred(poses)
+    plotter = _scene(pv, 1, placed[..., 1].min() - joint_radius, placed[..., 1].max() + 2, 16.0, height, width)
+    frames, actors = [], {}
+    for pose in tqdm(placed, desc=f"rendering {path.name}", disable=not progress, unit="frame"):
+        for actor in actors.values():
+            plotter.remove_actor(actor, render=False)
+        actors = _add_body(plotter, *_body(pv, pose, parents, names, bone_radius, joint_radius))
+        frames.append(plotter.screenshot(return_img=True))
+    plotter.close()
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".gif")
+    os.close(fd)
+    try:
+        iio.imwrite(tmp, np.stack(frames), extension=".gif", duration=1000.0 / fps, loop=0)
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+    return path
 
 
 def render_trajectory(points, key_points=None, *, size=(900, 700), radius=None) -> np.ndarray:

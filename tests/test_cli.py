@@ -31,3 +31,37 @@ def test_bad_input_is_one_line_without_traceback(tmp_path):
         lines = out.stderr.strip().splitlines()
         assert lines[-1].startswith("paper_lib: error: ") and "Traceback" not in out.stderr
     assert "bad.bvh:3: file ends inside joint 'Hips'" in run("fit", str(bad)).stderr
+
+
+def test_help_lists_every_command():
+    out = run("--help")
+    assert out.returncode == 0
+    for command in ("fetch", "fit", "figures", "synthesize"):
+        assert command in out.stdout
+        assert run(command, "--help").returncode == 0
+
+
+def test_bad_arguments_are_one_line():
+    for args in (("fitt",), ("fit",), ("synthesize", "16_35"), ("fit", "16_35", "--k", "many")):
+        out = run(*args)
+        assert out.returncode == 2
+        assert len(out.stderr.strip().splitlines()) == 1 and "error:" in out.stderr
+
+
+def test_synthesize_positions_and_gif(tmp_path):
+    import imageio.v3 as iio
+    import numpy as np
+
+    npz = tmp_path / "run.npz"
+    out = run("synthesize", "16_35", "--seconds", "2", "--out", str(npz))
+    assert out.returncode == 0, out.stderr
+    data = np.load(npz)
+    assert data["positions"].shape == (240, 31, 3) and len(data["names"]) == 31
+    gif = tmp_path / "run.gif"
+    out = run("synthesize", "16_35", "--seconds", "1", "--gif-fps", "10", "--out", str(gif))
+    assert out.returncode == 0, out.stderr
+    frames = iio.imread(gif, index=None)
+    assert frames.shape[0] == 10 and not np.array_equal(frames[0], frames[5])
+    assert [p.name for p in tmp_path.iterdir()] and not list(tmp_path.glob(".*"))  # no temp files left
+    bad = run("synthesize", "16_35", "--out", str(tmp_path / "run.txt"))
+    assert bad.returncode == 2 and "expected a .gif, .npz or .csv" in bad.stderr
