@@ -12,6 +12,7 @@ import sys
 import time
 from pathlib import Path
 
+from .atomic import atomic_path
 from .errors import PaperLibError
 
 NOTEBOOK_DIR = Path(__file__).resolve().parent.parent / "notebooks"
@@ -79,9 +80,21 @@ def _synthesize(args):
     print(out)
 
 
+def missing_requirements(path) -> list[str]:
+    """Modules a notebook declares in metadata ``paper_lib.requires`` that are not installed
+    (optional extras such as hmmlearn): such a notebook is skipped, not failed."""
+    import importlib.util
+
+    meta = json.loads(Path(path).read_text()).get("metadata", {}).get("paper_lib", {})
+    return [m for m in meta.get("requires", []) if importlib.util.find_spec(m) is None]
+
+
+def runnable_notebooks() -> list[Path]:
+    return [p for p in sorted(NOTEBOOK_DIR.glob("*.ipynb")) if not missing_requirements(p)]
+
+
 def _figures(args):
     """Execute every notebook in place (outputs are committed), each writing its figures."""
-    import os
     import tempfile
 
     import nbformat
@@ -92,6 +105,9 @@ def _figures(args):
     paths = sorted(NOTEBOOK_DIR.glob("*.ipynb")) if not args.notebooks else [Path(p) for p in args.notebooks]
     if not paths:
         print(f"no notebooks in {NOTEBOOK_DIR}")
+    for path in [p for p in paths if missing_requirements(p)]:
+        print(f"skipping {path.name}: needs {', '.join(missing_requirements(path))} (pip install -e '.[peers]')")
+    paths = [p for p in paths if not missing_requirements(p)]
     tmpdir = tempfile.mkdtemp(prefix="paper_lib_kernels_")
     for i, path in enumerate(paths, 1):
         start = time.perf_counter()
@@ -107,9 +123,8 @@ def _figures(args):
         except CellExecutionError as exc:
             print()
             raise PaperLibError(f"{path}: a cell failed ({exc.ename}: {exc.evalue}); the notebook was not rewritten") from None
-        with tempfile.NamedTemporaryFile("w", dir=path.parent, suffix=".ipynb", delete=False) as tmp:
+        with atomic_path(path) as tmp:
             nbformat.write(nb, tmp)
-        os.replace(tmp.name, path)
         print(f" {time.perf_counter() - start:.1f} s")
 
 

@@ -19,13 +19,13 @@ import csv
 import hashlib
 import os
 import shutil
-import tempfile
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
 import pooch
 
+from .atomic import atomic_path
 from .bvh import Motion, read_bvh
 from .errors import ChecksumError, DataUnavailableError, UnknownTrialError
 
@@ -117,11 +117,8 @@ def fetch_trial(trial_id: str, *, progressbar: bool = False) -> Path:
             if actual != trial.sha256:
                 raise _checksum_error(source, trial, actual)
             cache.mkdir(parents=True, exist_ok=True)
-            # Copy beside the target, then rename: a reader never sees half a file.
-            with tempfile.NamedTemporaryFile(dir=cache, prefix=f".{trial.filename}.", delete=False) as tmp:
-                with open(source, "rb") as src:
-                    shutil.copyfileobj(src, tmp)
-            os.replace(tmp.name, target)
+            with atomic_path(target) as tmp:
+                shutil.copyfile(source, tmp)
             return target
 
     cache.mkdir(parents=True, exist_ok=True)

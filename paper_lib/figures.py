@@ -8,7 +8,6 @@ timestamps or software strings, so the files are byte-identical from run to run.
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 import matplotlib
@@ -20,6 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
 
+from .atomic import atomic_path  # noqa: E402
 from .render import render_strip, render_trajectory  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -36,9 +36,8 @@ def publish(fig, name: str):
     out = figures_dir()
     out.mkdir(parents=True, exist_ok=True)
     for fmt, metadata in FORMATS.items():
-        with tempfile.NamedTemporaryFile(dir=out, prefix=f".{name}.", suffix=f".{fmt}", delete=False) as tmp:
+        with atomic_path(out / f"{name}.{fmt}") as tmp:
             fig.savefig(tmp, format=fmt, metadata=metadata)
-        os.replace(tmp.name, out / f"{name}.{fmt}")
     plt.close(fig)
     return fig
 
@@ -235,5 +234,55 @@ def fig12_path(model, startup_states=(), title=""):
     ax.set(xlabel="b1", ylabel="b2", title=title)
     ax.set_aspect("equal", "datalim")
     ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    return fig
+
+
+# --- beyond the paper: synthesis and sensitivity ------------------------------------------
+
+def fig_side_by_side(rows, parents, names, title=""):
+    """Strips of poses, one row per (label, poses (n, J, 3)), e.g. original over synthesised."""
+    return _strip_figure([(f"{title}{label}", render_strip(P, parents, names), [""] * len(P)) for label, P in rows])
+
+
+def fig_period_error_vs_k(sweeps: dict, paper_k: dict):
+    """Period error and cycle length against k (outcomes from ``sensitivity.sweep_k``)."""
+    fig, (a, b) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
+    for i, (label, rows) in enumerate(sweeps.items()):
+        ks = [r.k for r in rows]
+        a.plot(ks, [100 * r.period_error for r in rows], "o-", ms=3, color=f"C{i}", label=label)
+        b.plot(ks, [r.cycle_length for r in rows], "o-", ms=3, color=f"C{i}")
+        natural = rows[0].natural_k
+        for ax in (a, b):
+            ax.axvline(natural, color=f"C{i}", lw=0.8, ls=":")
+            ax.axvline(2 * natural, color=f"C{i}", lw=0.8, ls="-.")
+        if label in paper_k:
+            a.axvline(paper_k[label], color=f"C{i}", lw=1.0, ls="--")
+    a.axhspan(-10, 10, color="0.9", zorder=0)
+    a.set(ylabel="model period - data period (%)",
+          title="period error against k (dotted: natural k, dash-dot: 2x natural k, dashed: paper's k)")
+    a.legend(fontsize=8)
+    b.set(xlabel="k (clusters)", ylabel="states on the cycle")
+    fig.tight_layout()
+    return fig
+
+
+def fig_parameter_sweeps(sweeps: dict):
+    """Natural k and period error for each parameter sweep; sweeps: label -> {parameter: outcomes}."""
+    params = list(next(iter(sweeps.values())))
+    fig, axes = plt.subplots(2, len(params), figsize=(3.2 * len(params), 5.4), squeeze=False)
+    for i, (label, by_param) in enumerate(sweeps.items()):
+        for j, p in enumerate(params):
+            rows = by_param[p]
+            x = np.arange(len(rows))
+            names = [r.setting.split("=", 1)[1] for r in rows]
+            axes[0, j].plot(x, [r.natural_k for r in rows], "o-", color=f"C{i}", label=label)
+            axes[1, j].plot(x, [100 * r.period_error for r in rows], "o-", color=f"C{i}")
+            for ax in axes[:, j]:
+                ax.set_xticks(x, names, rotation=30, fontsize=7)
+            axes[0, j].set_title(p)
+    axes[0, 0].set_ylabel("natural k")
+    axes[1, 0].set_ylabel("period error (%)")
+    axes[0, 0].legend(fontsize=8)
     fig.tight_layout()
     return fig

@@ -77,6 +77,20 @@ class MarkovChain:
         self.dead_ends_ = tuple(int(i) for i in np.flatnonzero(off.sum(axis=1) == 0))
         return self
 
+    @classmethod
+    def from_transitions(cls, transitions, occupancy=None) -> "MarkovChain":
+        """A chain from a given row-stochastic matrix (e.g. an HMM's), for the same analysis."""
+        P = np.asarray(transitions, dtype=float)
+        if P.ndim != 2 or P.shape[0] != P.shape[1] or np.any(P < 0) or not np.allclose(P.sum(axis=1), 1):
+            raise ParameterError("transitions must be a square matrix of non-negative rows summing to 1")
+        chain = cls(P.shape[0])
+        chain.counts_ = None
+        chain.transitions_ = P
+        chain.occupancy_ = np.ones(P.shape[0]) if occupancy is None else np.asarray(occupancy, dtype=float)
+        off = P - np.diag(np.diag(P))
+        chain.dead_ends_ = tuple(int(i) for i in np.flatnonzero(off.sum(axis=1) == 0))
+        return chain
+
     def dwell_times(self) -> np.ndarray:
         """Expected frames per visit, 1 / (1 - p_ii) (inf for a state never left)."""
         stay = np.diag(self.transitions_)

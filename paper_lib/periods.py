@@ -35,10 +35,12 @@ class PeriodEstimate:
 
 
 def data_period(sequences, min_period: int = 36, max_fraction: float = 0.75,
-                peak_ratio: float = 0.9) -> PeriodEstimate:
+                peak_ratio: float = 0.9, max_period: int | None = None) -> PeriodEstimate:
     """Period in frames of one or more reduced trajectories (see module docstring).
 
     ``min_period`` defaults to 36 frames (0.3 s at 120 fps), shorter than any human stride.
+    ``max_period``, when given, caps the lags searched below ``max_fraction`` of the longest
+    sequence (for long synthetic sequences whose phase drifts, e.g. sampled dwell times).
     """
     if isinstance(sequences, np.ndarray):
         sequences = [sequences]
@@ -48,6 +50,8 @@ def data_period(sequences, min_period: int = 36, max_fraction: float = 0.75,
     check_range("peak_ratio", peak_ratio, 0, 1, low_open=True)
     longest = max(len(s) for s in sequences)
     max_lag = int(max_fraction * longest)
+    if max_period is not None:
+        max_lag = min(max_lag, check_range("max_period", max_period, 1, integer=True) + 1)
     if max_lag <= min_period + 1:
         raise ParameterError(
             f"the longest sequence ({longest} frames) is too short to measure a period of at least "
@@ -71,6 +75,16 @@ def data_period(sequences, min_period: int = 36, max_fraction: float = 0.75,
         raise ParameterError("no periodicity found: the autocorrelation has no peak in the allowed lags")
     best = r[peaks].max()
     return PeriodEstimate(frames=int(peaks[r[peaks] >= peak_ratio * best][0]), lags=lags, autocorrelation=r)
+
+
+def mean_return_time(labels, state: int) -> float:
+    """Mean frames between successive entries into ``state``: the period of a label sequence
+    whose timing is random (sampled dwell times), where autocorrelation smears."""
+    labels = np.asarray(labels)
+    entries = np.flatnonzero((labels[1:] == state) & (labels[:-1] != state)) + 1
+    if len(entries) < 2:
+        raise ParameterError(f"state {state} is entered fewer than twice: no return time")
+    return float(np.diff(entries).mean())
 
 
 def gait_onset(motion, fraction: float = 0.8, window: float = 0.25) -> int:

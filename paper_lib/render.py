@@ -13,11 +13,11 @@ pyvista is imported on first use with EGL off-screen rendering
 from __future__ import annotations
 
 import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from .atomic import atomic_path
 from .errors import ParameterError
 
 SIDE_COLOURS = {"left": "#3b6fb6", "right": "#e08a2c", "centre": "#8c8c8c"}
@@ -108,12 +108,13 @@ def render_strip(poses, parents, names, *, slots=None, alpha=None, spacing=16.0,
     return image
 
 
-def render_animation(path, poses, parents, names, fps: float, *, height=360, width=300, bone_radius=0.4,
-                     joint_radius=0.6, progress=False):
-    """Write an animated GIF of poses (n, J, 3), root-centred, with the strip's camera.
+def render_animation(path, sequences, parents, names, fps: float, *, height=360, width_per_body=300,
+                     spacing=16.0, bone_radius=0.4, joint_radius=0.6, progress=False):
+    """Write an animated GIF of one or more pose sequences (each (n, J, 3), root-centred),
+    played side by side with the strip's camera: e.g. the original beside the synthesis.
 
-    One plotter (ground, camera, lights) is reused; each frame's body replaces the last. The
-    file is written to a temporary name, then renamed.
+    One plotter (ground, camera, lights) is reused; each frame's bodies replace the last.
+    The file is written to a temporary name, then renamed.
     """
     import imageio.v3 as iio
     from tqdm import tqdm
@@ -122,23 +123,24 @@ def render_animation(path, poses, parents, names, fps: float, *, height=360, wid
     path = Path(path)
     if path.suffix.lower() != ".gif":
         raise ParameterError(f"{path}: animations are written as .gif")
-    placed = _root_centred(poses)
-    plotter = _scene(pv, 1, placed[..., 1].min() - joint_radius, placed[..., 1].max() + 2, 16.0, height, width)
-    frames, actors = [], {}
-    for pose in tqdm(placed, desc=f"rendering {path.name}", disable=not progress, unit="frame"):
-        for actor in actors.values():
+    sequences = [_root_centred(s) for s in (sequences if isinstance(sequences, (list, tuple)) else [sequences])]
+    n = min(len(s) for s in sequences)
+    low = min(s[..., 1].min() for s in sequences)
+    high = max(s[..., 1].max() for s in sequences)
+    plotter = _scene(pv, len(sequences), low - joint_radius, high + 2, spacing, height, width_per_body)
+    frames, actors = [], []
+    for t in tqdm(range(n), desc=f"rendering {path.name}", disable=not progress, unit="frame"):
+        for actor in actors:
             plotter.remove_actor(actor, render=False)
-        actors = _add_body(plotter, *_body(pv, pose, parents, names, bone_radius, joint_radius))
+        actors = []
+        for slot, seq in enumerate(sequences):
+            pose = seq[t].copy()
+            pose[:, 2] += slot * spacing
+            actors += _add_body(plotter, *_body(pv, pose, parents, names, bone_radius, joint_radius)).values()
         frames.append(plotter.screenshot(return_img=True))
     plotter.close()
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".gif")
-    os.close(fd)
-    try:
+    with atomic_path(path) as tmp:
         iio.imwrite(tmp, np.stack(frames), extension=".gif", duration=1000.0 / fps, loop=0)
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
     return path
 
 

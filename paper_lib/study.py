@@ -13,8 +13,11 @@ from functools import lru_cache
 from .data import load_trial
 from .model import MotionModel
 
-TRIALS = {"run": ("16_35",), "run_pair": ("16_35", "16_46"), "walk": ("16_32",)}
-LABELS = {"run": "run (16_35)", "run_pair": "run (16_35 + 16_46)", "walk": "walk (16_32)"}
+TRIALS = {"run": ("16_35",), "run_pair": ("16_35", "16_46"), "walk": ("16_32",), "run_fast": ("16_46",)}
+LABELS = {"run": "run (16_35)", "run_pair": "run (16_35 + 16_46)", "walk": "walk (16_32)",
+          "run_fast": "fast run (16_46)"}
+# The data sets the paper's figures use; "run_fast" only enters the generalisation study.
+PAPER_SETS = ("run", "run_pair", "walk")
 
 # The paper's own numbers (Bowden 2000, sections 3.2 and 3.4).
 PAPER = {
@@ -55,3 +58,14 @@ def describe(name: str) -> str:
     lines.append(f"{LABELS[name]}: data period {mod.data_period_.frames} frames "
                  f"({mod.data_period_.seconds(mod.frame_time_):.3f} s)")
     return "\n".join(lines)
+
+
+def steady_poses(name: str, n_frames: int, start=None):
+    """``n_frames`` training poses of the first trial from its gait onset (or ``start``), in
+    the aligned frame, for side-by-side comparisons with synthesised motion."""
+    from .periods import gait_onset
+
+    m = model(name)
+    first = motions(name)[0]
+    s = gait_onset(first) if start is None else start
+    return m.training_.to_poses(m.training_.X[s:s + n_frames])

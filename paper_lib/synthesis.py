@@ -15,12 +15,11 @@ are in the aligned frame (root-horizontal: the subject moves on the spot, as on 
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 
+from .atomic import atomic_path
 from .errors import ParameterError
 from .validation import check_range
 
@@ -37,6 +36,11 @@ def _timeline(keys, durations, n_frames, closed):
     return np.column_stack([np.interp(t, knots, pts[:, d]) for d in range(keys.shape[1])])
 
 
+def sampled_labels(model, n_frames: int, random_state: int = 0) -> np.ndarray:
+    """The label sequence behind ``mode="sample"``: the chain sampled from the cycle's first state."""
+    return model.chain_.sample(n_frames, start=model.cycle_[0], random_state=random_state)
+
+
 def synthesize(model, n_frames: int, mode: str = "cycle", project: bool = True, random_state: int = 0):
     """New motion from a fitted :class:`~paper_lib.model.MotionModel` as reduced coordinates
     (n_frames, t); ``model.poses(...)`` turns them into joint positions."""
@@ -50,7 +54,7 @@ def synthesize(model, n_frames: int, mode: str = "cycle", project: bool = True, 
         cycle = list(model.cycle_)
         B = _timeline(model.key_frames(), dwell[cycle], n_frames, closed=True)
     else:
-        labels = model.chain_.sample(n_frames, start=model.cycle_[0], random_state=random_state)
+        labels = sampled_labels(model, n_frames, random_state)
         change = np.flatnonzero(np.diff(labels)) + 1
         starts = np.r_[0, change]
         runs = np.diff(np.r_[starts, n_frames]).astype(float)
@@ -64,9 +68,9 @@ def save_positions(path, positions, names, parents, frame_time):
     (one row per frame, columns JOINT_x, JOINT_y, JOINT_z), through a temporary file."""
     path = Path(path)
     positions = np.asarray(positions, dtype=float)
-    fd, tmp = tempfile.mkstemp(dir=path.parent or ".", prefix=f".{path.name}.", suffix=path.suffix)
-    os.close(fd)
-    try:
+    if path.suffix not in (".npz", ".csv"):
+        raise ParameterError(f"{path}: positions are written as .npz or .csv")
+    with atomic_path(path) as tmp:
         if path.suffix == ".npz":
             np.savez_compressed(tmp, positions=positions, names=np.array(names), parents=np.asarray(parents),
                                 frame_time=frame_time)
@@ -74,9 +78,3 @@ def save_positions(path, positions, names, parents, frame_time):
             header = ",".join(f"{n}_{a}" for n in names for a in "xyz")
             np.savetxt(tmp, positions.reshape(len(positions), -1), delimiter=",", header=header, comments="",
                        fmt="%.5f")
-        else:
-            raise ParameterError(f"{path}: positions are written as .npz or .csv")
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)

@@ -156,3 +156,18 @@ def test_bad_parameters_raise_clear_errors(call, message):
     with pytest.raises(ParameterError, match=message) as info:
         call(loop())
     assert isinstance(info.value, PaperLibError)
+
+
+def test_max_period_caps_the_search():
+    B = loop(period=100, cycles=6)
+    assert data_period(B).frames == 100
+    with pytest.raises(ParameterError, match="no periodicity"):
+        data_period(B, max_period=80)
+
+
+def test_mean_return_time():
+    from paper_lib.periods import mean_return_time
+
+    assert mean_return_time([0, 0, 1, 2, 0, 1, 1, 2, 2, 0, 1, 0], 0) == 3.5  # entries at 4, 9, 11
+    with pytest.raises(ParameterError, match="fewer than twice"):
+        mean_return_time([0, 1, 1], 0)

@@ -13,7 +13,7 @@ def test_readme_claims_table_is_the_claims_notebook_output():
 
 
 def test_gallery_shows_every_figure():
-    for png in sorted((ROOT / "figures").glob("*.png")):
-        assert f"(figures/{png.name})" in README, png.name
+    for figure in sorted((ROOT / "figures").glob("*.png")) + sorted((ROOT / "figures").glob("*.gif")):
+        assert f"(figures/{figure.name})" in README, figure.name
     for n in range(1, 13):
         assert f"figures/fig{n:02d}_" in README

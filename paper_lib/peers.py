@@ -1,0 +1,72 @@
+"""Peer comparison: a Gaussian hidden Markov model (hmmlearn) on the same reduced data.
+
+The paper's chain is a hard-clustered, first-order Markov chain. A Gaussian HMM learns the
+clusters (emission means and covariances) and the transitions jointly by EM. Started from
+our CSSPDM (patch means and covariances) and our transition matrix, does it keep the same
+cycle and dwell times? Optional: ``pip install -e .[peers]``; :func:`available` says whether
+hmmlearn is installed.
+"""
+
+from __future__ import annotations
+
+import importlib.util
+
+import numpy as np
+
+from .errors import PaperLibError
+from .markov import MarkovChain
+
+
+def available() -> bool:
+    return importlib.util.find_spec("hmmlearn") is not None
+
+
+def fit_hmm(model, n_iter: int = 50, random_state: int = 0, ridge: float = 1e-3):
+    """A full-covariance GaussianHMM fitted to the model's reduced sequences, initialised
+    from its patches and chain. Returns (hmm, Viterbi labels, MarkovChain of hmm.transmat_)."""
+    if not available():
+        raise PaperLibError("hmmlearn is not installed: pip install -e '.[peers]'")
+    from hmmlearn.hmm import GaussianHMM
+
+    B, k = model.reduced_, model.n_clusters_
+    t = B.shape[1]
+    covars = []
+    for p in model.csspdm_.patches_:
+        members = B[p.members]
+        c = np.cov(members.T) if len(members) > t else np.zeros((t, t))
+        covars.append(c + ridge * np.trace(np.cov(B.T)) / t * np.eye(t))
+    hmm = GaussianHMM(n_components=k, covariance_type="full", n_iter=n_iter, random_state=random_state,
+                      init_params="", params="stmc")
+    hmm.startprob_ = np.full(k, 1.0 / k)
+    # A small floor keeps every transition learnable; EM cannot revive an exact zero.
+    P = model.chain_.transitions_ + 1e-3
+    hmm.transmat_ = P / P.sum(axis=1, keepdims=True)
+    hmm.means_ = np.array([p.mean for p in model.csspdm_.patches_])
+    hmm.covars_ = np.array(covars)
+    lengths = list(model.training_.lengths)
+    hmm.fit(B, lengths)
+    labels = hmm.predict(B, lengths)
+    chain = MarkovChain.from_transitions(hmm.transmat_, occupancy=np.bincount(labels, minlength=k))
+    return hmm, labels, chain
+
+
+def compare(model, **options) -> dict:
+    """Our chain against the HMM's: cycle length and period, dwell times, label agreement."""
+    from sklearn.metrics import adjusted_rand_score
+
+    hmm, labels, chain = fit_hmm(model, **options)
+    cycle = chain.dominant_cycle()
+    ours_dwell = model.chain_.dwell_times()[list(model.cycle_)]
+    hmm_dwell = chain.dwell_times()[list(cycle)] if cycle else np.array([])
+    return {
+        "k": model.n_clusters_,
+        "ours: cycle length": len(model.cycle_),
+        "HMM: cycle length": len(cycle),
+        "same cycle states": sorted(cycle) == sorted(model.cycle_),
+        "ours: cycle period (fr)": round(model.cycle_period_frames_, 1),
+        "HMM: cycle period (fr)": round(chain.cycle_period(cycle), 1) if cycle else None,
+        "data period (fr)": model.data_period_.frames,
+        "ours: mean dwell on cycle (fr)": round(float(ours_dwell.mean()), 2),
+        "HMM: mean dwell on cycle (fr)": round(float(hmm_dwell.mean()), 2) if cycle else None,
+        "label agreement (adjusted Rand)": round(float(adjusted_rand_score(model.labels_, labels)), 3),
+    }
