@@ -1,5 +1,5 @@
 # One entry point. `make figures` and `make test` set up .venv/ first when it is missing or
-# older than pyproject.toml (the pinned dependency list).
+# older than pyproject.toml or constraints.txt (the pinned dependency lists).
 PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
@@ -10,10 +10,10 @@ NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 
 setup: $(STAMP)
 
-$(STAMP): pyproject.toml
-	@echo "setting up $(VENV) from the pins in pyproject.toml (about a minute with a warm pip cache)"
+$(STAMP): pyproject.toml constraints.txt
+	@echo "setting up $(VENV) from the pins in pyproject.toml and constraints.txt (about a minute with a warm pip cache)"
 	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --disable-pip-version-check -e '.[dev]'
+	$(PY) -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[dev]'
 	$(PY) -m ipykernel install --prefix $(VENV) --name python3 >/dev/null
 	touch $(STAMP)
 

@@ -8,6 +8,7 @@ dependencies:
   - python=3.11
   - pip
   - pip:
+      - -c constraints.txt
       - numpy==2.4.6
       - scipy==1.17.1
       - scikit-learn==1.9.1

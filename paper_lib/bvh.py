@@ -122,7 +122,8 @@ class Motion:
         Rotations are interpolated by spherical linear interpolation (slerp) per joint and
         translations linearly, so every resampled frame is still a rigid pose of the same
         skeleton. At an integer divisor of the capture rate (120 -> 60 -> 30 fps) the
-        result is the original frames themselves, up to rounding.
+        result is every n-th original frame, up to the rounding of the file's frame time
+        (CMU files say 0.0083333 s for 1/120 s: a 0.0004% drift).
         """
         if not np.isfinite(fps) or fps <= 0:
             raise ParameterError(f"fps must be a positive number, got {fps!r}")

@@ -196,6 +196,9 @@ def fig09_transitions(models: dict):
             ax.imshow(mat, cmap="gray_r", vmin=0, vmax=1, interpolation="nearest")
             ax.set(title=f"{label}\n{what}", xlabel="C_j at t", ylabel="C_i at t-1")
             if row == 1:
+                ticks = np.arange(len(order))
+                ax.set_xticks(ticks, order, fontsize=6)
+                ax.set_yticks(ticks, order, fontsize=6)
                 n = len(m.cycle_)
                 ax.plot([-0.5, n - 0.5, n - 0.5, -0.5, -0.5], [-0.5, -0.5, n - 0.5, n - 0.5, -0.5], color="C3", lw=1)
     fig.tight_layout()

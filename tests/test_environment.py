@@ -25,3 +25,11 @@ def test_every_dependency_is_pinned_exactly():
 
 def test_pyproject_and_environment_yml_agree():
     assert _pyproject_pins() == _environment_pins()
+
+
+def test_constraints_hold_every_direct_pin():
+    lines = (ROOT / "constraints.txt").read_text().splitlines()
+    locked = dict(line.split("==") for line in lines if line and not line.startswith("#"))
+    locked = {name.lower().replace("_", "-"): version for name, version in locked.items()}
+    for name, version in _pyproject_pins().items():
+        assert locked.get(name.lower().replace("_", "-")) == version, name
