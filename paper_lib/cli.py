@@ -65,7 +65,7 @@ def _synthesize(args):
         raise PaperLibError(f"--seconds must be positive, got {args.seconds}")
     model = _model(args, progress=True)
     n = max(1, int(round(args.seconds / model.frame_time_)))
-    B = synthesize(model, n, mode=args.mode, random_state=args.seed)
+    B = synthesize(model, n, mode=args.mode, random_state=args.seed, kind=args.curve)
     m0 = model.motions_[0]
     print(f"model: {model.n_clusters_} clusters, cycle of {len(model.cycle_)}, period "
           f"{model.cycle_period_frames_:.1f} frames (data: "
@@ -167,6 +167,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="output file: .gif animation, or .npz/.csv joint positions")
     p.add_argument("--mode", choices=["cycle", "sample"], default="cycle",
                    help="cycle: the highest-probability cycle; sample: a random walk of the chain (default cycle)")
+    p.add_argument("--curve", choices=["linear", "cubic"], default="linear",
+                   help="curve through the key frames: straight lines (the paper) or a cubic spline (default linear)")
     p.add_argument("--gif-fps", type=float, default=20.0, help="frame rate of a .gif (default 20)")
     p.set_defaults(run=_synthesize)
 

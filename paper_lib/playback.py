@@ -11,7 +11,9 @@ frame to the nearest patch.
 from __future__ import annotations
 
 import numpy as np
+from scipy.interpolate import CubicSpline
 
+from .errors import ParameterError
 from .validation import as_data_matrix, check_range
 
 
@@ -20,24 +22,47 @@ def key_frames(csspdm, cycle) -> np.ndarray:
     return np.array([csspdm.patches_[s].mean for s in cycle])
 
 
-def interpolate(keys, n_frames: int, durations=None, closed: bool = True) -> np.ndarray:
-    """``n_frames`` frames linearly interpolated between key frames.
+KINDS = ("linear", "cubic")
 
-    Key frame i is held for ``durations[i]`` frames' worth of time (equal by default; pass
-    the chain's dwell times to play the cycle at the model's own speed). With ``closed``
-    the last key frame leads back to the first, as on a cycle; the frames are sampled at
-    equal times over one pass.
-    """
+
+def through_keys(keys, durations, times, closed: bool = True, kind: str = "linear") -> np.ndarray:
+    """Points at ``times`` (in frames) on a curve through key frames, key i lasting
+    ``durations[i]`` frames. ``closed``: the last key leads back to the first and time wraps
+    round; otherwise the curve holds the last key. ``kind="linear"`` joins keys by straight
+    lines (the paper's playback); ``"cubic"`` by a C2 cubic spline, periodic on a cycle: the
+    smooth piecewise-polynomial curve the paper suggests fitting through the key frames."""
+    keys = as_data_matrix(keys, name="keys")
+    if kind not in KINDS:
+        raise ParameterError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
+    durations = np.asarray(durations, dtype=float)
+    if durations.shape != (len(keys),) or np.any(~np.isfinite(durations)) or np.any(durations <= 0):
+        raise ParameterError("durations must be one positive finite number per key frame")
+    knots = np.concatenate([[0.0], np.cumsum(durations)])
+    pts = np.vstack([keys, keys[:1]]) if closed else np.vstack([keys, keys[-1:]])
+    t = np.asarray(times, dtype=float)
+    t = np.mod(t, knots[-1]) if closed else np.clip(t, 0, knots[-1])
+    if kind == "cubic" and len(keys) >= 3:
+        return CubicSpline(knots, pts, bc_type="periodic" if closed else "not-a-knot")(t)
+    return np.column_stack([np.interp(t, knots, pts[:, d]) for d in range(pts.shape[1])])
+
+
+def interpolate(keys, n_frames: int, durations=None, closed: bool = True, kind: str = "linear") -> np.ndarray:
+    """``n_frames`` frames at equal times over one pass through the key frames (see
+    :func:`through_keys`); each key lasts ``durations[i]`` (equal by default; pass the
+    chain's dwell times to play the cycle at the model's own speed)."""
     keys = as_data_matrix(keys, name="keys")
     check_range("n_frames", n_frames, 1, integer=True)
     durations = np.ones(len(keys)) if durations is None else np.asarray(durations, dtype=float)
-    if durations.shape != (len(keys),) or np.any(~np.isfinite(durations)) or np.any(durations <= 0):
-        raise ValueError("durations must be one positive finite number per key frame")
-    pts = np.vstack([keys, keys[:1]]) if closed else keys
-    knots = np.concatenate([[0.0], np.cumsum(durations if closed else durations[:-1])])
-    total = knots[-1]
+    total = float(np.sum(durations if closed else durations[:-1]))
     t = np.arange(n_frames) * total / (n_frames if closed else max(n_frames - 1, 1))
-    return np.column_stack([np.interp(t, knots, pts[:, d]) for d in range(pts.shape[1])])
+    return through_keys(keys, durations, t, closed, kind)
+
+
+def roughness(B, frame_time: float) -> float:
+    """Mean squared acceleration of a trajectory B (n, t) in reduced units per s^2: how
+    jerky a playback is. A straight-line interpolation concentrates it at the key frames."""
+    acc = np.diff(np.asarray(B, dtype=float), n=2, axis=0) / frame_time ** 2
+    return float(np.mean(np.sum(acc ** 2, axis=1)))
 
 
 def bone_length_error(poses, parents, lengths) -> np.ndarray:

@@ -21,19 +21,10 @@ import numpy as np
 
 from .atomic import atomic_path
 from .errors import ParameterError
+from .playback import through_keys
 from .validation import check_range
 
 MODES = ("cycle", "sample")
-
-
-def _timeline(keys, durations, n_frames, closed):
-    """Frames at t = 0, 1, ... through key frames each held for its duration (in frames)."""
-    knots = np.concatenate([[0.0], np.cumsum(durations)])
-    pts = np.vstack([keys, keys[:1]]) if closed else np.vstack([keys, keys[-1:]])
-    t = np.arange(n_frames, dtype=float)
-    if closed:
-        t = np.mod(t, knots[-1])
-    return np.column_stack([np.interp(t, knots, pts[:, d]) for d in range(keys.shape[1])])
 
 
 def sampled_labels(model, n_frames: int, random_state: int = 0) -> np.ndarray:
@@ -41,9 +32,11 @@ def sampled_labels(model, n_frames: int, random_state: int = 0) -> np.ndarray:
     return model.chain_.sample(n_frames, start=model.cycle_[0], random_state=random_state)
 
 
-def synthesize(model, n_frames: int, mode: str = "cycle", project: bool = True, random_state: int = 0):
+def synthesize(model, n_frames: int, mode: str = "cycle", project: bool = True, random_state: int = 0,
+               kind: str = "linear"):
     """New motion from a fitted :class:`~paper_lib.model.MotionModel` as reduced coordinates
-    (n_frames, t); ``model.poses(...)`` turns them into joint positions."""
+    (n_frames, t); ``model.poses(...)`` turns them into joint positions. ``kind`` is the curve
+    through the key frames (see :func:`paper_lib.playback.through_keys`)."""
     check_range("n_frames", n_frames, 1, integer=True)
     if mode not in MODES:
         raise ParameterError(f"mode must be one of {', '.join(MODES)}; got {mode!r}")
@@ -52,14 +45,14 @@ def synthesize(model, n_frames: int, mode: str = "cycle", project: bool = True, 
     dwell = model.chain_.dwell_times()
     if mode == "cycle":
         cycle = list(model.cycle_)
-        B = _timeline(model.key_frames(), dwell[cycle], n_frames, closed=True)
+        B = through_keys(model.key_frames(), dwell[cycle], np.arange(n_frames), closed=True, kind=kind)
     else:
         labels = sampled_labels(model, n_frames, random_state)
         change = np.flatnonzero(np.diff(labels)) + 1
         starts = np.r_[0, change]
         runs = np.diff(np.r_[starts, n_frames]).astype(float)
         keys = np.array([model.csspdm_.patches_[s].mean for s in labels[starts]])
-        B = _timeline(keys, runs, n_frames, closed=False)
+        B = through_keys(keys, runs, np.arange(n_frames), closed=False, kind=kind)
     return model.csspdm_.closest_allowable(B)[0] if project else B
 
 

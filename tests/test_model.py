@@ -171,3 +171,21 @@ def test_mean_return_time():
     assert mean_return_time([0, 0, 1, 2, 0, 1, 1, 2, 2, 0, 1, 0], 0) == 3.5  # entries at 4, 9, 11
     with pytest.raises(ParameterError, match="fewer than twice"):
         mean_return_time([0, 1, 1], 0)
+
+
+def test_cubic_curve_passes_through_the_keys_and_is_smoother():
+    from paper_lib.playback import roughness, through_keys
+
+    angles = np.linspace(0, 2 * np.pi, 8, endpoint=False)
+    keys = np.c_[np.cos(angles), np.sin(angles)]
+    durations = np.full(8, 10.0)
+    t = np.arange(200)
+    linear = through_keys(keys, durations, t)
+    cubic = through_keys(keys, durations, t, kind="cubic")
+    np.testing.assert_allclose(cubic[::10][:8], keys, atol=1e-12)
+    np.testing.assert_allclose(cubic[:80], cubic[80:160], atol=1e-12)  # periodic
+    assert roughness(cubic, 1.0) < 0.2 * roughness(linear, 1.0)
+    radius = np.linalg.norm(cubic, axis=1)
+    assert np.abs(radius - 1).max() < np.abs(np.linalg.norm(linear, axis=1) - 1).max()
+    with pytest.raises(ParameterError, match="kind must be one of"):
+        through_keys(keys, durations, t, kind="quintic")
