@@ -138,15 +138,15 @@ class MotionModel:
         """Reduced coordinates back to (n, J, 3) poses in the aligned frame."""
         return self.training_.to_poses(self.pdm_.reconstruct(B))
 
-    def playback(self, n_frames=None, project=True, timed=True) -> np.ndarray:
-        """One pass round the cycle as reduced coordinates (n_frames, t): key frames linearly
-        interpolated (held for their dwell times when ``timed``), then, with ``project``, each
-        frame moved to its closest allowable shape."""
+    def playback(self, n_frames=None, project=True, timed=True, kind="linear") -> np.ndarray:
+        """One pass round the cycle as reduced coordinates (n_frames, t): key frames joined by
+        straight lines or, with ``kind="cubic"``, a periodic spline (held for their dwell times
+        when ``timed``), then, with ``project``, each frame moved to its closest allowable shape."""
         if not self.cycle_:
             raise ParameterError("the model has no cycle to play back (every path ends in a dead end)")
         durations = self.chain_.dwell_times()[list(self.cycle_)] if timed else None
         n = n_frames or int(round(self.cycle_period_frames_ if timed else 4 * len(self.cycle_)))
-        B = interpolate(self.key_frames(), n, durations)
+        B = interpolate(self.key_frames(), n, durations, kind=kind)
         return self.csspdm_.closest_allowable(B)[0] if project else B
 
     def deformity(self, B) -> dict:
