@@ -106,7 +106,7 @@ def _figures(args):
     if not paths:
         print(f"no notebooks in {NOTEBOOK_DIR}")
     for path in [p for p in paths if missing_requirements(p)]:
-        print(f"skipping {path.name}: needs {', '.join(missing_requirements(path))} (pip install -e '.[peers]')")
+        print(f"skipping {path.name}: needs {', '.join(missing_requirements(path))} (pip install -c constraints.txt -e '.[peers]')")
     paths = [p for p in paths if not missing_requirements(p)]
     tmpdir = tempfile.mkdtemp(prefix="paper_lib_kernels_")
     for i, path in enumerate(paths, 1):

@@ -3,7 +3,7 @@
 The paper's chain is a hard-clustered, first-order Markov chain. A Gaussian HMM learns the
 clusters (emission means and covariances) and the transitions jointly by EM. Started from
 our CSSPDM (patch means and covariances) and our transition matrix, does it keep the same
-cycle and dwell times? Optional: ``pip install -e .[peers]``; :func:`available` says whether
+cycle and dwell times? Optional: ``pip install -c constraints.txt -e .[peers]``; :func:`available` says whether
 hmmlearn is installed.
 """
 
@@ -25,7 +25,7 @@ def fit_hmm(model, n_iter: int = 50, random_state: int = 0, ridge: float = 1e-3)
     """A full-covariance GaussianHMM fitted to the model's reduced sequences, initialised
     from its patches and chain. Returns (hmm, Viterbi labels, MarkovChain of hmm.transmat_)."""
     if not available():
-        raise PaperLibError("hmmlearn is not installed: pip install -e '.[peers]'")
+        raise PaperLibError("hmmlearn is not installed: pip install -c constraints.txt -e '.[peers]'")
     from hmmlearn.hmm import GaussianHMM
 
     B, k = model.reduced_, model.n_clusters_
