@@ -65,3 +65,26 @@ def test_synthesize_positions_and_gif(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] and not list(tmp_path.glob(".*"))  # no temp files left
     bad = run("synthesize", "16_35", "--out", str(tmp_path / "run.txt"))
     assert bad.returncode == 2 and "expected a .gif, .npz or .csv" in bad.stderr
+
+
+def test_fetch_verifies_registered_trials():
+    out = run("fetch", "16_35")
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.startswith("16_35: ") and out.stdout.strip().endswith("16_35.bvh")
+    bad = run("fetch", "99_99")
+    assert bad.returncode == 2 and "unknown trial '99_99'" in bad.stderr
+
+
+def test_figures_reports_a_failing_cell_and_leaves_the_notebook(tmp_path):
+    import nbformat
+
+    nb = nbformat.v4.new_notebook()
+    nb.cells = [nbformat.v4.new_code_cell("1 / 0")]
+    nb.metadata["kernelspec"] = {"name": "python3", "display_name": "Python 3", "language": "python"}
+    path = tmp_path / "broken.ipynb"
+    nbformat.write(nb, path)
+    before = path.read_bytes()
+    out = run("figures", str(path))
+    assert out.returncode == 2
+    assert "broken.ipynb: a cell failed (ZeroDivisionError" in out.stderr and "Traceback" not in out.stderr
+    assert path.read_bytes() == before and list(tmp_path.iterdir()) == [path]

@@ -17,3 +17,13 @@ def test_gallery_shows_every_figure():
         assert f"(figures/{figure.name})" in README, figure.name
     for n in range(1, 13):
         assert f"figures/fig{n:02d}_" in README
+
+
+def test_readme_python_example_runs():
+    import re
+
+    block = re.search(r"```python\n(.*?)```", README, re.S).group(1)
+    namespace = {}
+    exec(compile(block, "README.md", "exec"), namespace)
+    assert namespace["walk"].positions.shape == (580, 31, 3)
+    assert len(namespace["model"].cycle_) >= 2
