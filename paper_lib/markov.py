@@ -158,3 +158,72 @@ class MarkovChain:
         for t in range(1, n_frames):
             out[t] = min(int(np.searchsorted(cdf[out[t - 1]], u[t], side="right")), self.n_states - 1)
         return out
+
+
+class SecondOrderChain:
+    """An order-2 chain over the jumps between clusters: beyond the paper, which defines
+    order-n Markov processes (section 3.4) but uses order 1.
+
+    Each label sequence is reduced to the clusters it visits in turn (runs collapsed, so
+    dwelling in a cluster does not erase where the motion came from), and the next cluster is
+    predicted from the last two. Where a trajectory crosses itself (a figure-eight, or a gait
+    loop whose left and right steps share a cluster) the pair (previous, current) tells the
+    branches apart, which a first-order chain cannot. Counts are within sequences only.
+
+    Attributes: ``counts_``, a dict {(a, b): {c: count}} of observed jumps a -> b -> c.
+    """
+
+    def __init__(self, n_states: int):
+        self.n_states = n_states
+
+    @staticmethod
+    def jumps(labels) -> np.ndarray:
+        labels = np.asarray(labels)
+        return labels[np.r_[True, labels[1:] != labels[:-1]]] if len(labels) else labels
+
+    def fit(self, sequences) -> "SecondOrderChain":
+        check_range("n_states", self.n_states, 1, integer=True)
+        if isinstance(sequences, np.ndarray) and sequences.ndim == 1:
+            sequences = [sequences]
+        counts: dict = {}
+        for s in sequences:
+            j = self.jumps(s)
+            for a, b, c in zip(j[:-2], j[1:-1], j[2:]):
+                row = counts.setdefault((int(a), int(b)), {})
+                row[int(c)] = row.get(int(c), 0) + 1
+        self.counts_ = counts
+        return self
+
+    def next_state(self, a: int, b: int) -> int | None:
+        """The most frequent c after (a, b) (ties: lowest c), or None if (a, b) was never left."""
+        row = self.counts_.get((a, b))
+        if not row:
+            return None
+        return max(sorted(row), key=lambda c: row[c])
+
+    def highest_probability_path(self, a: int, b: int) -> ProbablePath:
+        """The argmax walk from the jump a -> b, as clusters; its cycle may visit a cluster
+        twice (once per branch through a crossing)."""
+        seen, order = {}, []
+        pair = (a, b)
+        while pair not in seen:
+            seen[pair] = len(order)
+            order.append(pair)
+            c = self.next_state(*pair)
+            if c is None:
+                return ProbablePath(b, tuple(p[1] for p in order), (), dead_end=pair[1])
+            pair = (pair[1], c)
+        k = seen[pair]
+        return ProbablePath(b, tuple(p[1] for p in order[:k]), tuple(p[1] for p in order[k:]))
+
+    def dominant_cycle(self) -> tuple[int, ...]:
+        """The cycle most observed jumps lead to (ties: the longer), from its lowest state."""
+        cycles = Counter()
+        for a, b in sorted(self.counts_):
+            cyc = self.highest_probability_path(a, b).cycle
+            if cyc:
+                r = int(np.argmin(cyc))
+                cycles[cyc[r:] + cyc[:r]] += 1
+        if not cycles:
+            return ()
+        return max(cycles, key=lambda c: (cycles[c], len(c), tuple(-x for x in c)))

@@ -68,3 +68,19 @@ def first_good_k(rows, tolerance: float = 0.05):
         if ok[i:i + 3].all():
             return rows[i].k
     return None
+
+
+def order_comparison(model: MotionModel, ks) -> list[tuple]:
+    """First- against second-order chain at each k: (k, cycle length and period error of
+    each). Both use the first-order dwell times; the order-2 cycle may pass a cluster twice."""
+    from .markov import SecondOrderChain
+
+    rows = []
+    for k in ks:
+        m = model.with_clusters(int(k))
+        cycle2 = SecondOrderChain(k).fit(m.training_.split(m.labels_)).dominant_cycle()
+        data = m.data_period_.frames
+        err2 = (m.chain_.cycle_period(cycle2) - data) / data if cycle2 else float("nan")
+        rows.append((k, len(m.cycle_), f"{m.period_error():+.1%}", f"{len(cycle2)} ({len(set(cycle2))} distinct)",
+                     f"{err2:+.1%}" if np.isfinite(err2) else "n/a"))
+    return rows

@@ -189,3 +189,24 @@ def test_cubic_curve_passes_through_the_keys_and_is_smoother():
     assert np.abs(radius - 1).max() < np.abs(np.linalg.norm(linear, axis=1) - 1).max()
     with pytest.raises(ParameterError, match="kind must be one of"):
         through_keys(keys, durations, t, kind="quintic")
+
+
+def test_second_order_chain_keeps_both_lobes_of_a_figure_eight():
+    from paper_lib.markov import SecondOrderChain
+
+    X = figure_eight(period=100)
+    _, B, cs, chain = fit_chain(X, 12)
+    second = SecondOrderChain(12).fit([cs.labels_])
+    cycle = second.dominant_cycle()
+    assert len(cycle) > len(set(cycle))  # the crossing cluster is passed twice per period
+    assert set(chain.dominant_cycle()) < set(cycle)  # the first-order lobe is part of it
+    assert abs(chain.cycle_period(cycle) - 100) < 10  # first-order dwell times along the order-2 cycle
+
+
+def test_second_order_chain_counts_within_sequences():
+    from paper_lib.markov import SecondOrderChain
+
+    chain = SecondOrderChain(4).fit([np.array([0, 0, 1, 1, 2]), np.array([3, 3, 0, 0, 1])])
+    assert chain.counts_ == {(0, 1): {2: 1}, (3, 0): {1: 1}}
+    assert chain.next_state(1, 2) is None
+    np.testing.assert_array_equal(SecondOrderChain.jumps([5, 5, 2, 2, 2, 5]), [5, 2, 5])
