@@ -88,3 +88,11 @@ def test_figures_reports_a_failing_cell_and_leaves_the_notebook(tmp_path):
     assert out.returncode == 2
     assert "broken.ipynb: a cell failed (ZeroDivisionError" in out.stderr and "Traceback" not in out.stderr
     assert path.read_bytes() == before and list(tmp_path.iterdir()) == [path]
+
+
+def test_fit_accepts_a_bvh_path():
+    import paper_lib as pl
+
+    out = run("fit", str(pl.fetch_trial("16_46")), "--json", "--k", "8")
+    assert out.returncode == 0, out.stderr
+    assert json.loads(out.stdout)["n_frames"] == 136
