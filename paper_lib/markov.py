@@ -170,29 +170,54 @@ class SecondOrderChain:
     loop whose left and right steps share a cluster) the pair (previous, current) tells the
     branches apart, which a first-order chain cannot. Counts are within sequences only.
 
-    Attributes: ``counts_``, a dict {(a, b): {c: count}} of observed jumps a -> b -> c.
+    Timing is learnt per context too: ``dwell_[(a, b)]`` is the mean number of frames spent
+    in b when it was entered from a (the first run of a sequence has no context and the last
+    is cut short, so both are left out). A cluster shared by two phases of the motion (the
+    standing start and the steady walk, say) then gets the right dwell in each.
+
+    Attributes: ``counts_``, a dict {(a, b): {c: count}} of observed jumps a -> b -> c;
+    ``dwell_``, a dict {(a, b): mean frames in b after entering it from a}.
     """
 
     def __init__(self, n_states: int):
         self.n_states = n_states
 
     @staticmethod
-    def jumps(labels) -> np.ndarray:
+    def runs(labels):
+        """(clusters visited in turn, frames spent in each visit)."""
         labels = np.asarray(labels)
-        return labels[np.r_[True, labels[1:] != labels[:-1]]] if len(labels) else labels
+        if not len(labels):
+            return labels, labels
+        starts = np.flatnonzero(np.r_[True, labels[1:] != labels[:-1]])
+        return labels[starts], np.diff(np.r_[starts, len(labels)])
+
+    @classmethod
+    def jumps(cls, labels) -> np.ndarray:
+        return cls.runs(labels)[0]
 
     def fit(self, sequences) -> "SecondOrderChain":
         check_range("n_states", self.n_states, 1, integer=True)
         if isinstance(sequences, np.ndarray) and sequences.ndim == 1:
             sequences = [sequences]
         counts: dict = {}
+        frames: dict = {}
         for s in sequences:
-            j = self.jumps(s)
+            j, length = self.runs(s)
             for a, b, c in zip(j[:-2], j[1:-1], j[2:]):
                 row = counts.setdefault((int(a), int(b)), {})
                 row[int(c)] = row.get(int(c), 0) + 1
+            for i in range(1, len(j) - 1):
+                frames.setdefault((int(j[i - 1]), int(j[i])), []).append(int(length[i]))
         self.counts_ = counts
+        self.dwell_ = {pair: float(np.mean(v)) for pair, v in frames.items()}
         return self
+
+    def cycle_period(self, cycle) -> float:
+        """Expected frames once round a cycle of :meth:`dominant_cycle`, each cluster timed by
+        the context it is entered from."""
+        if not len(cycle):
+            return float("nan")
+        return float(sum(self.dwell_[(cycle[i - 1], cycle[i])] for i in range(len(cycle))))
 
     def next_state(self, a: int, b: int) -> int | None:
         """The most frequent c after (a, b) (ties: lowest c), or None if (a, b) was never left."""

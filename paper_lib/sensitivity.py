@@ -70,17 +70,26 @@ def first_good_k(rows, tolerance: float = 0.05):
     return None
 
 
+ORDER_HEADERS = ("k", "order-1 cycle", "order-1 period error", "order-2 cycle",
+                 "order-2 error, order-1 dwell", "order-2 error, context dwell")
+
+
 def order_comparison(model: MotionModel, ks) -> list[tuple]:
-    """First- against second-order chain at each k: (k, cycle length and period error of
-    each). Both use the first-order dwell times; the order-2 cycle may pass a cluster twice."""
+    """First- against second-order chain at each k (columns ``ORDER_HEADERS``): the order-2
+    cycle (which may pass a cluster twice) timed by the first-order dwell times, then by its
+    own per-context dwell times."""
     from .markov import SecondOrderChain
+
+    def pct(x):
+        return f"{x:+.1%}" if np.isfinite(x) else "n/a"
 
     rows = []
     for k in ks:
         m = model.with_clusters(int(k))
-        cycle2 = SecondOrderChain(k).fit(m.training_.split(m.labels_)).dominant_cycle()
+        second = SecondOrderChain(k).fit(m.training_.split(m.labels_))
+        cycle2 = second.dominant_cycle()
         data = m.data_period_.frames
-        err2 = (m.chain_.cycle_period(cycle2) - data) / data if cycle2 else float("nan")
-        rows.append((k, len(m.cycle_), f"{m.period_error():+.1%}", f"{len(cycle2)} ({len(set(cycle2))} distinct)",
-                     f"{err2:+.1%}" if np.isfinite(err2) else "n/a"))
+        rows.append((k, len(m.cycle_), pct(m.period_error()), f"{len(cycle2)} ({len(set(cycle2))} distinct)",
+                     pct((m.chain_.cycle_period(cycle2) - data) / data),
+                     pct((second.cycle_period(cycle2) - data) / data)))
     return rows

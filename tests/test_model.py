@@ -201,12 +201,14 @@ def test_second_order_chain_keeps_both_lobes_of_a_figure_eight():
     assert len(cycle) > len(set(cycle))  # the crossing cluster is passed twice per period
     assert set(chain.dominant_cycle()) < set(cycle)  # the first-order lobe is part of it
     assert abs(chain.cycle_period(cycle) - 100) < 10  # first-order dwell times along the order-2 cycle
+    assert abs(second.cycle_period(cycle) - 100) < 10  # its own per-context dwell times
 
 
 def test_second_order_chain_counts_within_sequences():
     from paper_lib.markov import SecondOrderChain
 
-    chain = SecondOrderChain(4).fit([np.array([0, 0, 1, 1, 2]), np.array([3, 3, 0, 0, 1])])
+    chain = SecondOrderChain(4).fit([np.array([0, 0, 1, 1, 2]), np.array([3, 3, 0, 0, 0, 1])])
     assert chain.counts_ == {(0, 1): {2: 1}, (3, 0): {1: 1}}
+    assert chain.dwell_ == {(0, 1): 2.0, (3, 0): 3.0}  # first runs (no context) and last runs (cut) left out
     assert chain.next_state(1, 2) is None
     np.testing.assert_array_equal(SecondOrderChain.jumps([5, 5, 2, 2, 2, 5]), [5, 2, 5])
