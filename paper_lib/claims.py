@@ -34,6 +34,11 @@ class Claim:
         return "\n".join(lines)
 
 
+def _verdict(*conditions) -> str:
+    """Holds when every condition does, partly when some do."""
+    return HOLDS if all(conditions) else PARTLY if any(conditions) else FAILS
+
+
 def _r(x, nd=3):
     return float(np.round(x, nd))
 
@@ -43,7 +48,7 @@ def natural_k(run, walk, paper=(25, 30), tolerance=0.2) -> Claim:
     the walk's is larger; partly when only the ordering holds."""
     kr, kw = run.cost_curve_.natural_k, walk.cost_curve_.natural_k
     close = all(abs(o - p) <= tolerance * p for o, p in ((kr, paper[0]), (kw, paper[1])))
-    verdict = HOLDS if close and kw > kr else PARTLY if kw > kr or close else FAILS
+    verdict = _verdict(close, kw > kr)
     gain = lambda m, k: _r((m.cost_curve_.costs[k - 1] - m.cost_curve_.costs[k]) / m.cost_curve_.costs[0], 5)
     return Claim(1, "natural number of clusters: run 25, walk 30 (walk more, for its start-up)",
                  f"cost-curve rule '{run.cost_curve_.rule}', tol {run.cost_curve_.tol:.0%} of cost(1)",
@@ -69,7 +74,7 @@ def diagonal_dominance(run, walk) -> Claim:
     (dr, mr), (dw, mw) = _self_stats(run), _self_stats(walk)
     dominant = bool(dr.min() > 0.5 and dw.min() > 0.5)
     walk_higher = mw > mr
-    verdict = HOLDS if dominant and walk_higher else PARTLY if dominant or walk_higher else FAILS
+    verdict = _verdict(dominant, walk_higher)
     return Claim(2, "both matrices diagonal-dominant; the walk's self-transitions higher than the run's",
                  "p_ii over occupied states that are left at least once, at each model's k",
                  "strong diagonal, darker for the walk",
@@ -131,7 +136,7 @@ def period(models: dict, tolerance=0.1) -> Claim:
         rows[label] = (f"data {m.data_period_.frames} fr; model at k={m.n_clusters_}: "
                        f"{m.cycle_period_frames_:.1f} fr ({m.period_error():+.1%}); at 2k={twice.n_clusters_}: "
                        f"{twice.cycle_period_frames_:.1f} fr ({twice.period_error():+.1%})")
-    verdict = HOLDS if all(ok) else PARTLY if any(ok) else FAILS
+    verdict = _verdict(*ok)
     return Claim(4, "with the natural k the cycle's period equals the training motion's period",
                  f"sum of 1/(1-p_ii) on the cycle vs autocorrelation period of b(t); within {tolerance:.0%}",
                  "equal", f"{sum(ok)}/{len(ok)} models within {tolerance:.0%}", verdict, rows)
@@ -162,7 +167,7 @@ def too_many_clusters(model, ks=None) -> Claim:
     rho = float(spearmanr(np.array(ks)[has], cv[has]).statistic)
     beyond = (np.array(ks) > 2 * k0) & np.isfinite(ratio)
     multiple = bool(np.any(ratio[beyond] >= 1.5))
-    verdict = HOLDS if rho > 0 and multiple else PARTLY if rho > 0 or multiple else FAILS
+    verdict = _verdict(rho > 0, multiple)
     return Claim(5, "too many clusters: unequal key-frame spacing (jerky); above 2x natural k, multiples of the period",
                  f"k = {ks[0]}..{ks[-1]}: spacing CV of key frames, cycle period / data period",
                  "jerky above the natural k; multiples of the period above 2x",
@@ -179,7 +184,7 @@ def walk_cycle(walk, paper=(19, 30)) -> Claim:
     starts = startup_states(walk)
     share = n_cycle / k
     most = len(off) > 0 and len(starts) > len(off) / 2
-    verdict = HOLDS if most and 0.5 <= share <= 0.75 else PARTLY if most or 0.5 <= share <= 0.75 else FAILS
+    verdict = _verdict(most, 0.5 <= share <= 0.75)
     return Claim(6, "walk: 19 of the 30 clusters lie on the cycle; most of the other 11 model the start-up",
                  "cycle length; off-cycle clusters whose frames are mostly before gait onset",
                  f"{paper[0]} of {paper[1]} on the cycle", f"{n_cycle} of {k} on the cycle; "
@@ -198,7 +203,7 @@ def projection_reduces_deformity(model) -> Claim:
     keys = float(bone_length_error(model.poses(model.key_frames()), m0.parents, m0.bone_lengths()).mean())
     train = float(bone_length_error(model.poses(model.reduced_), m0.parents, m0.bone_lengths()).mean())
     falls = [after[k] < before[k] for k in before]
-    verdict = HOLDS if all(falls) else PARTLY if any(falls) else FAILS
+    verdict = _verdict(*falls)
     return Claim(7, "interpolated frames deviate from the model; projection into the constrained space reduces it",
                  f"{len(raw)} interpolated frames of one cycle, before and after projection",
                  "slight deformities, reduced by projection",

@@ -38,6 +38,19 @@ class ProbablePath:
     dead_end: int | None = None
 
 
+def most_common_cycle(cycles) -> tuple[int, ...]:
+    """The cycle that occurs most often among ``cycles`` (each rotated to start at its lowest
+    state; ties: the longer, then the lower states); empty if all are empty."""
+    counts = Counter()
+    for cycle in cycles:
+        if cycle:
+            r = int(np.argmin(cycle))
+            counts[tuple(cycle[r:]) + tuple(cycle[:r])] += 1
+    if not counts:
+        return ()
+    return max(counts, key=lambda c: (counts[c], len(c), tuple(-x for x in c)))
+
+
 class MarkovChain:
     """First-order Markov chain over ``n_states`` cluster labels.
 
@@ -126,14 +139,7 @@ class MarkovChain:
     def dominant_cycle(self) -> tuple[int, ...]:
         """The cycle most occupied states lead to (ties: the longer cycle), written from the
         state of the lowest id. Empty when every path ends in a dead end."""
-        cycles = Counter()
-        for p in self.paths():
-            if p.cycle:
-                r = int(np.argmin(p.cycle))
-                cycles[p.cycle[r:] + p.cycle[:r]] += 1
-        if not cycles:
-            return ()
-        return max(cycles, key=lambda c: (cycles[c], len(c), tuple(-x for x in c)))
+        return most_common_cycle(p.cycle for p in self.paths())
 
     def cycle_period(self, cycle) -> float:
         """Expected frames to go once round the cycle: the sum of its dwell times."""
@@ -243,12 +249,4 @@ class SecondOrderChain:
 
     def dominant_cycle(self) -> tuple[int, ...]:
         """The cycle most observed jumps lead to (ties: the longer), from its lowest state."""
-        cycles = Counter()
-        for a, b in sorted(self.counts_):
-            cyc = self.highest_probability_path(a, b).cycle
-            if cyc:
-                r = int(np.argmin(cyc))
-                cycles[cyc[r:] + cyc[:r]] += 1
-        if not cycles:
-            return ()
-        return max(cycles, key=lambda c: (cycles[c], len(c), tuple(-x for x in c)))
+        return most_common_cycle(self.highest_probability_path(a, b).cycle for a, b in sorted(self.counts_))
