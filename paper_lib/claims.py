@@ -85,9 +85,9 @@ def diagonal_dominance(run, walk) -> Claim:
                            "dead ends (left out)": f"run {list(run.chain_.dead_ends_)}, walk {list(walk.chain_.dead_ends_)}"})
 
 
-def startup_states(walk, majority=0.5) -> tuple[int, ...]:
+def startup_states(walk, majority=0.5, onset=None) -> tuple[int, ...]:
     """Clusters off the cycle most of whose frames (> ``majority``) come before gait onset."""
-    onset = gait_onset(walk.motions_[0])
+    onset = gait_onset(walk.motions_[0]) if onset is None else onset
     first = walk.training_.split(walk.labels_)[0]
     states = []
     for s in range(walk.n_clusters_):
@@ -97,32 +97,29 @@ def startup_states(walk, majority=0.5) -> tuple[int, ...]:
     return tuple(states)
 
 
-def reach_dom_of(model, state) -> bool:
-    """Whether the argmax path from ``state`` ends on the model's dominant cycle."""
-    return set(model.chain_.highest_probability_path(int(state)).cycle) == set(model.cycle_)
-
-
 def self_starting(walk, quickly=3) -> Claim:
     """Claim 3. Holds when every start reaches a cycle (none a dead end) and every
     start-up state reaches the dominant cycle within ``quickly`` (3) transitions."""
     paths = walk.chain_.paths()
     reach_cycle = sum(bool(p.cycle) for p in paths)
     on_dominant = sum(set(p.cycle) == set(walk.cycle_) for p in paths)
-    starts = startup_states(walk)
-    steps = {s: len(walk.chain_.highest_probability_path(s).transient) for s in starts}
+    onset = gait_onset(walk.motions_[0])
+    starts = startup_states(walk, onset=onset)
+    from_start = {s: walk.chain_.highest_probability_path(s) for s in starts}
+    steps = {s: len(p.transient) for s, p in from_start.items()}
     dwell = walk.chain_.dwell_times()
-    frames = [float(dwell[list(walk.chain_.highest_probability_path(s).transient)].sum()) for s in starts]
-    reach_dom = all(reach_dom_of(walk, s) for s in starts)
-    fast = bool(starts) and reach_dom and max(steps.values()) <= quickly
+    frames = [float(dwell[list(p.transient)].sum()) for p in from_start.values()]
+    elsewhere = [s for s, p in from_start.items() if set(p.cycle) != set(walk.cycle_)]
+    fast = bool(starts) and not elsewhere and max(steps.values()) <= quickly
     verdict = HOLDS if reach_cycle == len(paths) and fast else PARTLY if reach_cycle == len(paths) else FAILS
     return Claim(3, "from any start the argmax (j != i) path reaches a cycle; from the walk's start-up quickly",
                  f"paths from every occupied state; start-up = off-cycle clusters mostly before gait onset "
-                 f"(frame {gait_onset(walk.motions_[0])})",
+                 f"(frame {onset})",
                  "self-starting; quickly onto the circular region",
                  f"{reach_cycle}/{len(paths)} starts reach a cycle, {on_dominant}/{len(paths)} the dominant one; "
                  f"start-up states {list(starts)} need {list(steps.values())} transitions",
                  verdict, {"expected frames before the dominant cycle, per start-up state": [_r(f, 1) for f in frames],
-                           "start-up states on another cycle": [s for s in starts if not reach_dom_of(walk, s)],
+                           "start-up states on another cycle": elsewhere,
                            "cycle": list(walk.cycle_), "dead ends": list(walk.chain_.dead_ends_)})
 
 

@@ -25,14 +25,13 @@ def _fetch(args):
         print(f"{trial}: {fetch_trial(trial, progressbar=True)}")
 
 
-def resolve_motions(items, fps=None):
+def resolve_motions(items):
     """Trial ids (from data/trials.tsv) or BVH paths to motions."""
     from .bvh import read_bvh
     from .data import load_trial, registry
 
     trials = registry()
-    motions = [load_trial(x) if x in trials else read_bvh(x) for x in items]
-    return [m.resample(fps) for m in motions] if fps else motions
+    return [load_trial(x) if x in trials else read_bvh(x) for x in items]
 
 
 def _model(args, progress):
@@ -105,9 +104,10 @@ def _figures(args):
     paths = sorted(NOTEBOOK_DIR.glob("*.ipynb")) if not args.notebooks else [Path(p) for p in args.notebooks]
     if not paths:
         print(f"no notebooks in {NOTEBOOK_DIR}")
-    for path in [p for p in paths if missing_requirements(p)]:
-        print(f"skipping {path.name}: needs {', '.join(missing_requirements(path))} (pip install -c constraints.txt -e '.[peers]')")
-    paths = [p for p in paths if not missing_requirements(p)]
+    missing = {p: missing_requirements(p) for p in paths}
+    for path in [p for p in paths if missing[p]]:
+        print(f"skipping {path.name}: needs {', '.join(missing[path])} (pip install -c constraints.txt -e '.[peers]')")
+    paths = [p for p in paths if not missing[p]]
     tmpdir = tempfile.mkdtemp(prefix="paper_lib_kernels_")
     for i, path in enumerate(paths, 1):
         start = time.perf_counter()

@@ -38,6 +38,15 @@ class ProbablePath:
     dead_end: int | None = None
 
 
+def runs(labels):
+    """(clusters visited in turn, frames spent in each visit) of a label sequence."""
+    labels = np.asarray(labels)
+    if not len(labels):
+        return labels, labels
+    starts = np.flatnonzero(np.r_[True, labels[1:] != labels[:-1]])
+    return labels[starts], np.diff(np.r_[starts, len(labels)])
+
+
 def most_common_cycle(cycles) -> tuple[int, ...]:
     """The cycle that occurs most often among ``cycles`` (each rotated to start at its lowest
     state; ties: the longer, then the lower states); empty if all are empty."""
@@ -189,17 +198,8 @@ class SecondOrderChain:
         self.n_states = n_states
 
     @staticmethod
-    def runs(labels):
-        """(clusters visited in turn, frames spent in each visit)."""
-        labels = np.asarray(labels)
-        if not len(labels):
-            return labels, labels
-        starts = np.flatnonzero(np.r_[True, labels[1:] != labels[:-1]])
-        return labels[starts], np.diff(np.r_[starts, len(labels)])
-
-    @classmethod
-    def jumps(cls, labels) -> np.ndarray:
-        return cls.runs(labels)[0]
+    def jumps(labels) -> np.ndarray:
+        return runs(labels)[0]
 
     def fit(self, sequences) -> "SecondOrderChain":
         check_range("n_states", self.n_states, 1, integer=True)
@@ -208,7 +208,7 @@ class SecondOrderChain:
         counts: dict = {}
         frames: dict = {}
         for s in sequences:
-            j, length = self.runs(s)
+            j, length = runs(s)
             for a, b, c in zip(j[:-2], j[1:-1], j[2:]):
                 row = counts.setdefault((int(a), int(b)), {})
                 row[int(c)] = row.get(int(c), 0) + 1

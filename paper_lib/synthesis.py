@@ -21,6 +21,7 @@ import numpy as np
 
 from .atomic import atomic_path
 from .errors import ParameterError
+from .markov import runs
 from .playback import through_keys
 from .validation import check_range
 
@@ -47,12 +48,9 @@ def synthesize(model, n_frames: int, mode: str = "cycle", project: bool = True, 
         cycle = list(model.cycle_)
         B = through_keys(model.key_frames(), dwell[cycle], np.arange(n_frames), closed=True, kind=kind)
     else:
-        labels = sampled_labels(model, n_frames, random_state)
-        change = np.flatnonzero(np.diff(labels)) + 1
-        starts = np.r_[0, change]
-        runs = np.diff(np.r_[starts, n_frames]).astype(float)
-        keys = np.array([model.csspdm_.patches_[s].mean for s in labels[starts]])
-        B = through_keys(keys, runs, np.arange(n_frames), closed=False, kind=kind)
+        visited, frames = runs(sampled_labels(model, n_frames, random_state))
+        keys = np.array([model.csspdm_.patches_[s].mean for s in visited])
+        B = through_keys(keys, frames, np.arange(n_frames), closed=False, kind=kind)
     return model.csspdm_.closest_allowable(B)[0] if project else B
 
 
