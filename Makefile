@@ -5,6 +5,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
+JOBS ?= $(shell $(PYTHON) -c "import os; print(len(os.sched_getaffinity(0)))" 2>/dev/null || echo 2)
 
 .PHONY: setup figures test bench clean-venv
 
@@ -21,8 +22,9 @@ $(STAMP): pyproject.toml constraints.txt
 figures: $(STAMP)
 	$(PY) -m paper_lib figures
 
+# Test files run side by side, one per core (pytest-xdist); each notebook is one test file.
 test: $(STAMP)
-	$(PY) -m pytest
+	$(PY) -m pytest -n $(JOBS) --dist loadfile
 
 bench: $(STAMP)
 	$(PY) -m paper_lib.bench

@@ -12,6 +12,8 @@ dependencies:
       - numpy==2.4.6
       - scipy==1.17.1
       - scikit-learn==1.9.1
+      - joblib==1.6.0
+      - threadpoolctl==3.8.0
       - matplotlib==3.11.2
       - pyvista==0.49.3
       - vtk==9.7.2
@@ -23,4 +25,5 @@ dependencies:
       - ipykernel==7.4.0
       - nbval==0.11.0
       - pytest==9.2.0
+      - pytest-xdist==3.9.0
       - hypothesis==6.155.2

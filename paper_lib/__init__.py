@@ -1,16 +1,20 @@
 """paper_lib: a reproducible replication of R. Bowden (2000), *Learning Statistical Models of
 Human Motion* (IEEE Workshop on Human Modeling, Analysis and Synthesis).
 
-The modules follow the paper's steps: :mod:`bvh` and :mod:`data` (the training data),
-:mod:`shapes` (shape vectors and alignment), :mod:`pdm` (the linear PDM), :mod:`clustering`
-(k-means cost curve, natural number of clusters), :mod:`csspdm` (fuzzy k-means and local
-PCA patches), :mod:`markov` (transition matrix, highest-probability path), :mod:`periods`,
-:mod:`playback` (key frames, interpolation, projection) and :mod:`model` (all of it).
+Layers, each importing only those before it:
+
+* :mod:`paper_lib.data`: BVH files and the checksummed registry of CMU trials;
+* :mod:`paper_lib.method`: the paper's steps, one module each, and :class:`MotionModel`;
+* :mod:`paper_lib.analysis`: the claims, the replication's data sets, and the studies beyond
+  the paper (synthesis, sensitivity, generalisation, a peer model);
+* :mod:`paper_lib.present`: figures, renders and tables;
+
+beside :mod:`paper_lib.paper` (the paper's own numbers), :mod:`paper_lib.errors` and the
+command line (``python -m paper_lib``).
 """
 
-from .bvh import Motion, Skeleton, forward_kinematics, read_bvh
-from .data import fetch_trial, load_trial, registry
+from .data import Motion, fetch_trial, load_trial, read_bvh, registry
 from .errors import PaperLibError
+from .method import MotionModel
 
-__all__ = ["Motion", "Skeleton", "forward_kinematics", "read_bvh", "fetch_trial", "load_trial",
-           "registry", "PaperLibError"]
+__all__ = ["MotionModel", "Motion", "read_bvh", "load_trial", "fetch_trial", "registry", "PaperLibError"]

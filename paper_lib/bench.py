@@ -1,33 +1,95 @@
-"""Benchmark (``make bench``): fit times on the real trials and against the number of frames.
+"""Benchmark (``make bench``): the cost-curve sweep old way against new, idle and under load;
+fit times on the real trials; fit time against the number of frames.
 
-The sweep builds 1k, 10k and 100k frames from copies of the walk resampled to a spread of
-frame rates and played back at the capture rate, i.e. the walk time-stretched by 0.75-2x
-(each copy its own sequence); it fits with the defaults but a fixed k, so only the size
-changes.
+The sweep (k = 1..40, 10 restarts each, on the walk's reduced data) is timed side by side in
+one run: scikit-learn's k-means in a loop with its default OpenMP threads (the way before),
+and :func:`paper_lib.method.clustering.cost_curve` (k split across worker processes, each fit
+single-threaded); first on an otherwise idle machine, then beside one competing busy process
+that this benchmark starts and stops itself.
+
+The frames sweep builds 1k, 10k and 100k frames from copies of the walk resampled to a
+spread of frame rates and played back at the capture rate, i.e. the walk time-stretched by
+0.75-2x (each copy its own sequence); it fits with the defaults but a fixed k, so only the
+size changes.
 """
 
 from __future__ import annotations
 
+import statistics
+import subprocess
+import sys
 import time
 from dataclasses import replace
 
 import numpy as np
+from sklearn.cluster import KMeans
 
 from .data import load_trial
-from .model import MotionModel
+from .method import MotionModel
+from .method.clustering import available_cores, cost_curve
+
+K_MAX, N_INIT, REPEAT = 40, 10, 5
 
 
-def _time(fn, repeat=1):
-    best = np.inf
+def _time(fn, repeat=1, stat=min):
+    times = []
     for _ in range(repeat):
         start = time.perf_counter()
         fn()
-        best = min(best, time.perf_counter() - start)
-    return best
+        times.append(time.perf_counter() - start)
+    return stat(times)
+
+
+def _old_sweep(B):
+    return np.array([KMeans(n_clusters=k, n_init=N_INIT, random_state=0).fit(B).inertia_
+                     for k in range(1, K_MAX + 1)])
+
+
+def _new_sweep(B):
+    return cost_curve(B, K_MAX, N_INIT, 0).costs
+
+
+def _pair(B):
+    """Median seconds of the old and the new sweep, alternated so both see the same load."""
+    old, new = [], []
+    for _ in range(REPEAT):
+        old.append(_time(lambda: _old_sweep(B)))
+        new.append(_time(lambda: _new_sweep(B)))
+    return statistics.median(old), statistics.median(new)
+
+
+def sweep_comparison():
+    walk = load_trial("16_32")
+    B = MotionModel(n_clusters=2, k_max=3).fit(walk).reduced_
+    start = time.perf_counter()
+    new_costs = _new_sweep(B)
+    startup = time.perf_counter() - start
+    same = np.array_equal(new_costs, cost_curve(B, K_MAX, N_INIT, 0, n_jobs=1).costs)
+    close = np.allclose(new_costs, _old_sweep(B), rtol=1e-12, atol=0)
+    print(f"cost-curve sweep: walk 16_32, {len(B)} frames x {B.shape[1]} modes, k = 1..{K_MAX}, "
+          f"{N_INIT} restarts, {available_cores()} cores; median of {REPEAT}")
+    print(f"  first call, starting the worker processes: {startup:.2f} s (once per Python process)")
+    print(f"  new costs bit-identical to one process: {same}; equal to the old way's within 1e-12: {close}")
+    old_idle, new_idle = _pair(B)
+    busy = subprocess.Popen([sys.executable, "-c", "while True: pass"])
+    try:
+        time.sleep(0.5)
+        old_busy, new_busy = _pair(B)
+    finally:
+        busy.kill()
+        busy.wait()
+    print(f"  {'':>28} {'idle':>8} {'1 busy':>8} {'busy/idle':>10}")
+    print(f"  {'old: sklearn loop, threads':>28} {old_idle:8.2f} {old_busy:8.2f} {old_busy / old_idle:10.2f}")
+    print(f"  {'new: across k, 1 thread':>28} {new_idle:8.2f} {new_busy:8.2f} {new_busy / new_idle:10.2f}")
+    print(f"  speed-up idle (old/new): {old_idle / new_idle:.2f} (target >= 1.6); "
+          f"new slowed by a busy process: {new_busy / new_idle:.2f} (target <= 1.3); "
+          f"new busy against old idle: {new_busy / old_idle:.2f}")
 
 
 def main():
-    print("full fit with defaults (k = 1..40 sweep, natural k), best of 3")
+    sweep_comparison()
+
+    print("\nfull fit with defaults (k = 1..40 sweep, natural k), best of 3")
     print(f"{'trial':>8} {'frames':>7} {'seconds':>8}")
     for trial in ("16_32", "16_35"):
         m = load_trial(trial)
@@ -44,6 +106,12 @@ def main():
             fps = 90.0 + (fps * 7.31) % 150.0  # a spread of rates, 90..240 fps
         seconds = _time(lambda: MotionModel(n_clusters=10, n_init=3).fit(motions))
         print(f"{total:>8} {seconds:8.2f} {1e6 * seconds / total:9.1f}")
+
+    print("\nread_bvh of the walk (581 lines, forward kinematics), best of 5")
+    from .data import fetch_trial, read_bvh
+
+    path = fetch_trial("16_32")
+    print(f"{_time(lambda: read_bvh(path), 5):8.3f} s")
 
 
 if __name__ == "__main__":

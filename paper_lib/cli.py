@@ -12,7 +12,7 @@ import sys
 import time
 from pathlib import Path
 
-from .atomic import atomic_path
+from ._atomic import atomic_path
 from .errors import PaperLibError
 
 NOTEBOOK_DIR = Path(__file__).resolve().parent.parent / "notebooks"
@@ -27,15 +27,14 @@ def _fetch(args):
 
 def resolve_motions(items):
     """Trial ids (from data/trials.tsv) or BVH paths to motions."""
-    from .bvh import read_bvh
-    from .data import load_trial, registry
+    from .data import load_trial, read_bvh, registry
 
     trials = registry()
     return [load_trial(x) if x in trials else read_bvh(x) for x in items]
 
 
 def _model(args, progress):
-    from .model import MotionModel
+    from .method import MotionModel
 
     return MotionModel(alignment=args.alignment, variance_kept=args.variance_kept, n_clusters=args.k,
                        k_max=args.k_max, random_state=args.seed, fps=args.fps,
@@ -52,8 +51,8 @@ def _fit(args):
 
 
 def _synthesize(args):
-    from .render import render_animation
-    from .synthesis import save_positions, synthesize
+    from .analysis.synthesis import save_positions
+    from .present.render import render_animation
 
     out = Path(args.out)
     if out.suffix.lower() not in (".gif", ".npz", ".csv"):
@@ -64,18 +63,17 @@ def _synthesize(args):
         raise PaperLibError(f"--seconds must be positive, got {args.seconds}")
     model = _model(args, progress=True)
     n = max(1, int(round(args.seconds / model.frame_time_)))
-    B = synthesize(model, n, mode=args.mode, random_state=args.seed, kind=args.curve)
-    m0 = model.motions_[0]
+    B = model.synthesize(n, mode=args.mode, random_state=args.seed, kind=args.curve)
     print(f"model: {model.n_clusters_} clusters, cycle of {len(model.cycle_)}, period "
           f"{model.cycle_period_frames_:.1f} frames (data: "
           f"{model.data_period_.frames if model.data_period_ else 'none'}); {n} frames, mode {args.mode}",
           file=sys.stderr)
     if out.suffix.lower() == ".gif":
         step = max(1, int(round(1.0 / (args.gif_fps * model.frame_time_))))
-        render_animation(out, model.poses(B[::step]), m0.parents, m0.names, fps=1.0 / (step * model.frame_time_),
+        render_animation(out, model.poses(B[::step]), model.body_, fps=1.0 / (step * model.frame_time_),
                          progress=True)
     else:
-        save_positions(out, model.poses(B), m0.names, m0.parents, model.frame_time_)
+        save_positions(out, model.poses(B), model.body_, model.frame_time_)
     print(out)
 
 
@@ -92,14 +90,37 @@ def runnable_notebooks() -> list[Path]:
     return [p for p in sorted(NOTEBOOK_DIR.glob("*.ipynb")) if not missing_requirements(p)]
 
 
-def _figures(args):
-    """Execute every notebook in place (outputs are committed), each writing its figures."""
-    import tempfile
-
+def execute_notebook(path: Path, timeout: int, kernel_dir: str) -> float:
+    """Execute one notebook in place (outputs are committed) and return the seconds it took;
+    a failing cell raises PaperLibError and leaves the file as it was."""
     import nbformat
     from nbclient import NotebookClient
-    from traitlets.config import Config
     from nbclient.exceptions import CellExecutionError
+    from traitlets.config import Config
+
+    start = time.perf_counter()
+    nb = nbformat.read(path, as_version=4)
+    for cell in nb.cells:
+        cell.metadata.pop("execution", None)
+    try:
+        # IPC transport: a local kernel needs no TCP port; no timing metadata: stable files.
+        config = Config({"KernelManager": {"transport": "ipc", "ip": str(Path(kernel_dir) / path.stem)}})
+        NotebookClient(nb, config=config, kernel_name="python3", timeout=timeout, record_timing=False,
+                       resources={"metadata": {"path": str(path.parent)}}).execute()
+    except CellExecutionError as exc:
+        raise PaperLibError(f"{path}: a cell failed ({exc.ename}: {exc.evalue}); the notebook was not rewritten") from None
+    with atomic_path(path) as tmp:
+        nbformat.write(nb, tmp)
+    return time.perf_counter() - start
+
+
+def _figures(args):
+    """Execute every notebook in place, each writing its figures; ``--jobs`` at a time."""
+    import os
+    import tempfile
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+
+    from .method.clustering import available_cores
 
     paths = sorted(NOTEBOOK_DIR.glob("*.ipynb")) if not args.notebooks else [Path(p) for p in args.notebooks]
     if not paths:
@@ -108,24 +129,27 @@ def _figures(args):
     for path in [p for p in paths if missing[p]]:
         print(f"skipping {path.name}: needs {', '.join(missing[path])} (pip install -c constraints.txt -e '.[peers]')")
     paths = [p for p in paths if not missing[p]]
-    tmpdir = tempfile.mkdtemp(prefix="paper_lib_kernels_")
-    for i, path in enumerate(paths, 1):
-        start = time.perf_counter()
-        print(f"[{i}/{len(paths)}] {path.name} ...", end="", flush=True)
-        nb = nbformat.read(path, as_version=4)
-        for cell in nb.cells:
-            cell.metadata.pop("execution", None)
-        try:
-            # IPC transport: a local kernel needs no TCP port; no timing metadata: stable files.
-            config = Config({"KernelManager": {"transport": "ipc", "ip": str(Path(tmpdir) / "kernel")}})
-            NotebookClient(nb, config=config, kernel_name="python3", timeout=args.timeout, record_timing=False,
-                           resources={"metadata": {"path": str(path.parent)}}).execute()
-        except CellExecutionError as exc:
-            print()
-            raise PaperLibError(f"{path}: a cell failed ({exc.ename}: {exc.evalue}); the notebook was not rewritten") from None
-        with atomic_path(path) as tmp:
-            nbformat.write(nb, tmp)
-        print(f" {time.perf_counter() - start:.1f} s")
+    if args.jobs is not None and args.jobs < 1:
+        raise PaperLibError(f"--jobs must be at least 1, got {args.jobs}")
+    jobs = min(args.jobs or available_cores(), max(len(paths), 1))
+    if jobs > 1:
+        # The notebooks share the cores; each model's sweep stays in its kernel (the same
+        # results, bit for bit: see paper_lib.method.clustering).
+        os.environ["LOKY_MAX_CPU_COUNT"] = "1"
+    kernel_dir = tempfile.mkdtemp(prefix="paper_lib_kernels_")
+    print(f"executing {len(paths)} notebooks, {jobs} at a time")
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        # The beyond-the-paper notebooks (the last) are the longest: start them first.
+        futures = {pool.submit(execute_notebook, p, args.timeout, kernel_dir): p for p in reversed(paths)}
+        failed = []
+        for i, future in enumerate(as_completed(futures), 1):
+            try:
+                print(f"[{i}/{len(paths)}] {futures[future].name}: {future.result():.1f} s", flush=True)
+            except PaperLibError as exc:
+                failed.append(str(exc))
+                print(f"[{i}/{len(paths)}] {futures[future].name}: failed", flush=True)
+    if failed:
+        raise PaperLibError("; ".join(failed))
 
 
 class _Parser(argparse.ArgumentParser):
@@ -175,6 +199,8 @@ def build_parser() -> argparse.ArgumentParser:
     p = sub.add_parser("figures", help="execute every notebook in place, writing figures/")
     p.add_argument("notebooks", nargs="*", metavar="NOTEBOOK", help="only these notebooks")
     p.add_argument("--timeout", type=int, default=600, help="seconds allowed per cell (default 600)")
+    p.add_argument("--jobs", type=int, default=None,
+                   help="notebooks executed at a time (default: one per available core)")
     p.set_defaults(run=_figures)
     return parser
 

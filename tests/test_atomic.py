@@ -2,7 +2,7 @@ import os
 
 import pytest
 
-from paper_lib.atomic import atomic_path
+from paper_lib._atomic import atomic_path
 
 
 def test_success_renames_with_normal_permissions(tmp_path):

@@ -2,6 +2,8 @@ import json
 import subprocess
 import sys
 
+from paper_lib.cli import missing_requirements
+
 
 def run(*args):
     return subprocess.run([sys.executable, "-m", "paper_lib", *args], capture_output=True, text=True, timeout=120)
@@ -96,3 +98,11 @@ def test_fit_accepts_a_bvh_path():
     out = run("fit", str(pl.fetch_trial("16_46")), "--json", "--k", "8")
     assert out.returncode == 0, out.stderr
     assert json.loads(out.stdout)["n_frames"] == 136
+
+
+def test_notebook_with_a_missing_extra_is_skipped(tmp_path):
+    nb = tmp_path / "x.ipynb"
+    nb.write_text(json.dumps({"metadata": {"paper_lib": {"requires": ["numpy", "no_such_module_here"]}}}))
+    assert missing_requirements(nb) == ["no_such_module_here"]
+    nb.write_text(json.dumps({"metadata": {}}))
+    assert missing_requirements(nb) == []

@@ -20,11 +20,13 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from joblib import Parallel, cpu_count, delayed
 from sklearn.cluster import KMeans
+from threadpoolctl import threadpool_limits
 from tqdm import tqdm
 
-from .errors import ParameterError
-from .validation import as_data_matrix, check_range
+from ..errors import ParameterError
+from .._validation import as_data_matrix, check_range
 
 RULES = ("gain", "kneedle")
 
@@ -70,19 +72,59 @@ def natural_k(ks, costs, rule: str = "gain", tol: float = 0.01) -> int:
 
 
 def kmeans(B, k: int, n_init: int = 10, random_state: int = 0) -> KMeans:
-    """scikit-learn k-means (k-means++ seeding, ``n_init`` restarts, fixed seed)."""
+    """scikit-learn k-means (k-means++ seeding, ``n_init`` restarts, fixed seed). Call it
+    under ``threadpool_limits(1)`` for results that do not depend on thread timing (see the
+    module docstring); :func:`cost_curve` and :class:`~paper_lib.method.csspdm.CSSPDM` do."""
     return KMeans(n_clusters=k, n_init=n_init, random_state=random_state).fit(B)
 
 
+def _inertias(B, ks, n_init, random_state) -> list[float]:
+    with threadpool_limits(1):
+        return [float(kmeans(B, int(k), n_init, random_state).inertia_) for k in ks]
+
+
+def available_cores() -> int:
+    """CPUs this process may use: joblib's count, which honours the affinity mask, cgroup
+    quotas and ``LOKY_MAX_CPU_COUNT`` (set it to 1 to keep every sweep in-process)."""
+    return cpu_count()
+
+
+def _chunks(ks, n_chunks: int) -> list[np.ndarray]:
+    """ks dealt into chunks of about equal work (a fit's time grows with k): largest first,
+    in a snake order, so that the chunks that start first are the heaviest."""
+    order = np.sort(ks)[::-1]
+    dealt = [[] for _ in range(n_chunks)]
+    for i, k in enumerate(order):
+        lap, pos = divmod(i, n_chunks)
+        dealt[pos if lap % 2 == 0 else n_chunks - 1 - pos].append(k)
+    return [np.array(c) for c in dealt if c]
+
+
 def cost_curve(B, k_max: int = 40, n_init: int = 10, random_state: int = 0, rule: str = "gain",
-               tol: float = 0.01, progress: bool = False) -> CostCurve:
-    """k-means cost for k = 1..k_max on the reduced data B, with the natural k."""
+               tol: float = 0.01, progress: bool = False, n_jobs: int | None = None) -> CostCurve:
+    """k-means cost for k = 1..k_max on the reduced data B, with the natural k.
+
+    ``n_jobs`` worker processes share the k (None: one per available core, see
+    :func:`available_cores`; 1: in this process); the costs are the same, bit for bit,
+    whatever ``n_jobs`` is."""
     B = as_data_matrix(B, name="B")
     check_range("k_max", k_max, 3, integer=True)
     check_range("n_init", n_init, 1, integer=True)
+    if n_jobs is not None:
+        check_range("n_jobs", n_jobs, 1, integer=True)
     if k_max > B.shape[0]:
         raise ParameterError(f"k_max={k_max} is larger than the number of frames ({B.shape[0]})")
     ks = np.arange(1, k_max + 1)
-    costs = np.array([kmeans(B, k, n_init, random_state).inertia_
-                      for k in tqdm(ks, desc="k-means cost curve", disable=not progress, leave=False)])
+    jobs = min(n_jobs or available_cores(), k_max)
+    # A few chunks per worker: few round trips, yet a worker slowed by another process
+    # leaves its later chunks to the others.
+    chunks = _chunks(ks, 1 if jobs == 1 else 4 * jobs)
+    tasks = (delayed(_inertias)(B, c, n_init, random_state) for c in chunks)
+    results = Parallel(n_jobs=jobs, return_as="generator")(tasks)
+    cost = {}
+    with tqdm(total=k_max, desc="k-means cost curve", disable=not progress, leave=False) as bar:
+        for c, inertias in zip(chunks, results):
+            cost.update(zip(c.tolist(), inertias))
+            bar.update(len(c))
+    costs = np.array([cost[k] for k in ks.tolist()])
     return CostCurve(ks=ks, costs=costs, rule=rule, tol=tol, natural_k=natural_k(ks, costs, rule, tol))

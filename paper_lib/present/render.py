@@ -17,8 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
-from .atomic import atomic_path
-from .errors import ParameterError
+from .._atomic import atomic_path
+from ..errors import ParameterError
+from .reference import check
 
 SIDE_COLOURS = {"left": "#3b6fb6", "right": "#e08a2c", "centre": "#8c8c8c"}
 JOINT_COLOUR = "#4d4d4d"
@@ -42,12 +43,12 @@ def side_of(name: str) -> str:
     return "centre"
 
 
-def _body(pv, pose, parents, names, bone_radius, joint_radius):
+def _body(pv, pose, body, bone_radius, joint_radius):
     """Tubes per side and one sphere glyph mesh for the joints of one pose."""
     meshes = {}
     for side in SIDE_COLOURS:
-        bones = [(p, j) for j, p in enumerate(parents)
-                 if p >= 0 and side_of(names[j]) == side and np.linalg.norm(pose[j] - pose[p]) > 1e-6]
+        bones = [(p, j) for j, p in enumerate(body.parents)
+                 if p >= 0 and side_of(body.names[j]) == side and np.linalg.norm(pose[j] - pose[p]) > 1e-6]
         if bones:
             lines = np.hstack([[2, 2 * i, 2 * i + 1] for i in range(len(bones))])
             pts = np.array([pose[k] for b in bones for k in b])
@@ -86,9 +87,10 @@ def _root_centred(poses):
     return placed
 
 
-def render_strip(poses, parents, names, *, slots=None, alpha=None, spacing=16.0, height=360,
+def render_strip(poses, body, *, slots=None, alpha=None, spacing=16.0, height=360,
                  width_per_slot=150, bone_radius=0.4, joint_radius=0.6) -> np.ndarray:
-    """Render poses (n, J, 3) side by side along +Z, each centred on its root: an RGB image.
+    """Render poses (n, J, 3) of a :class:`~paper_lib.data.bvh.Body` side by side along +Z,
+    each centred on its root: an RGB image.
 
     ``slots`` (one integer per pose, default 0..n-1) puts several poses in one place, and
     ``alpha`` (one opacity per pose) ghosts some of them: e.g. a patch mean with its
@@ -102,13 +104,13 @@ def render_strip(poses, parents, names, *, slots=None, alpha=None, spacing=16.0,
     plotter = _scene(pv, int(slots.max()) + 1, placed[..., 1].min() - joint_radius, placed[..., 1].max() + 2,
                      spacing, height, width_per_slot)
     for i in np.argsort(-alpha, kind="stable"):  # opaque bodies first, ghosts over them
-        _add_body(plotter, *_body(pv, placed[i], parents, names, bone_radius, joint_radius), float(alpha[i]))
+        _add_body(plotter, *_body(pv, placed[i], body, bone_radius, joint_radius), float(alpha[i]))
     image = plotter.screenshot(return_img=True)
     plotter.close()
     return image
 
 
-def render_animation(path, sequences, parents, names, fps: float, *, height=360, width_per_body=300,
+def render_animation(path, sequences, body, fps: float, *, height=360, width_per_body=300,
                      spacing=16.0, bone_radius=0.4, joint_radius=0.6, progress=False):
     """Write an animated GIF of one or more pose sequences (each (n, J, 3), root-centred),
     played side by side with the strip's camera: e.g. the original beside the synthesis.
@@ -136,11 +138,12 @@ def render_animation(path, sequences, parents, names, fps: float, *, height=360,
         for slot, seq in enumerate(sequences):
             pose = seq[t].copy()
             pose[:, 2] += slot * spacing
-            actors += _add_body(plotter, *_body(pv, pose, parents, names, bone_radius, joint_radius)).values()
+            actors += _add_body(plotter, *_body(pv, pose, body, bone_radius, joint_radius)).values()
         frames.append(plotter.screenshot(return_img=True))
     plotter.close()
     with atomic_path(path) as tmp:
         iio.imwrite(tmp, np.stack(frames), extension=".gif", duration=1000.0 / fps, loop=0)
+    check(path)
     return path
 
 

@@ -13,8 +13,8 @@ import importlib.util
 
 import numpy as np
 
-from .errors import PaperLibError
-from .markov import MarkovChain
+from ..errors import PaperLibError
+from ..method.markov import MarkovChain
 
 
 def available() -> bool:
@@ -41,7 +41,7 @@ def fit_hmm(model, n_iter: int = 50, random_state: int = 0, ridge: float = 1e-3)
     # A small floor keeps every transition learnable; EM cannot revive an exact zero.
     P = model.chain_.transitions_ + 1e-3
     hmm.transmat_ = P / P.sum(axis=1, keepdims=True)
-    hmm.means_ = np.array([p.mean for p in model.csspdm_.patches_])
+    hmm.means_ = model.csspdm_.means_
     hmm.covars_ = np.array(covars)
     lengths = list(model.training_.lengths)
     hmm.fit(B, lengths)
@@ -56,7 +56,7 @@ def compare(model, **options) -> dict:
 
     hmm, labels, chain = fit_hmm(model, **options)
     cycle = chain.dominant_cycle()
-    ours_dwell = model.chain_.dwell_times()[list(model.cycle_)]
+    ours_dwell = model.cycle_dwell_times()
     hmm_dwell = chain.dwell_times()[list(cycle)] if cycle else np.array([])
     return {
         "k": model.n_clusters_,

@@ -10,23 +10,14 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from .data import load_trial
-from .model import MotionModel
+from ..data import load_trial
+from ..method import MotionModel
 
 TRIALS = {"run": ("16_35",), "run_pair": ("16_35", "16_46"), "walk": ("16_32",), "run_fast": ("16_46",)}
 LABELS = {"run": "run (16_35)", "run_pair": "run (16_35 + 16_46)", "walk": "walk (16_32)",
           "run_fast": "fast run (16_46)"}
 # The data sets the paper's figures use; "run_fast" only enters the generalisation study.
 PAPER_SETS = ("run", "run_pair", "walk")
-
-# The paper's own numbers (Bowden 2000, sections 3.2 and 3.4).
-PAPER = {
-    "natural_k": {"run": 25, "walk": 30},
-    "run_model_k_fig10": 15,
-    "walk_cycle_states": 19,
-    "walk_clusters": 30,
-}
-
 
 @lru_cache(maxsize=None)
 def motions(name: str):
@@ -48,13 +39,11 @@ def at_k(name: str, k: int) -> MotionModel:
 
 def describe(name: str) -> str:
     """One line per trial of a data set: frames, duration, rate, gait onset; then the data period."""
-    from .periods import gait_onset
-
-    lines = []
-    for t, m in zip(TRIALS[name], motions(name)):
-        lines.append(f"{t}: {m.n_frames} frames, {m.n_frames * m.frame_time:.2f} s at {m.fps:.0f} fps, "
-                     f"steady gait from frame {gait_onset(m)}")
     mod = model(name)
+    lines = []
+    for i, (t, m) in enumerate(zip(TRIALS[name], motions(name))):
+        lines.append(f"{t}: {m.n_frames} frames, {m.n_frames * m.frame_time:.2f} s at {m.fps:.0f} fps, "
+                     f"steady gait from frame {mod.gait_onset(i)}")
     lines.append(f"{LABELS[name]}: data period {mod.data_period_.frames} frames "
                  f"({mod.data_period_.seconds(mod.frame_time_):.3f} s)")
     return "\n".join(lines)
@@ -63,9 +52,6 @@ def describe(name: str) -> str:
 def steady_poses(name: str, n_frames: int, start=None):
     """``n_frames`` training poses of the first trial from its gait onset (or ``start``), in
     the aligned frame, for side-by-side comparisons with synthesised motion."""
-    from .periods import gait_onset
-
     m = model(name)
-    first = motions(name)[0]
-    s = gait_onset(first) if start is None else start
+    s = m.gait_onset() if start is None else start
     return m.training_.to_poses(m.training_.X[s:s + n_frames])

@@ -20,8 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import ParameterError
-from .validation import as_data_matrix, check_range
+from ..errors import ParameterError
+from .._validation import as_data_matrix, check_range
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,7 @@ from pathlib import Path
 import numpy as np
 from scipy.spatial.transform import Rotation, Slerp
 
-from .errors import (
+from ..errors import (
     EmptyFileError,
     FrameCountError,
     HierarchySyntaxError,
@@ -63,6 +63,16 @@ class Skeleton:
     def bone_lengths(self) -> np.ndarray:
         """Length of the bone from each point's parent to it (0 for the root)."""
         return np.linalg.norm(self.offsets, axis=1)
+
+
+@dataclass(frozen=True)
+class Body:
+    """The points of a motion's ``positions``, as a figure needs them: names, parent index
+    of each (-1 for the root) and the skeleton's bone length from the parent (0 for the root)."""
+
+    names: tuple[str, ...]
+    parents: np.ndarray
+    bone_lengths: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -115,6 +125,10 @@ class Motion:
     def bone_lengths(self) -> np.ndarray:
         """The skeleton's bone lengths for the points in ``positions`` (0 for the root)."""
         return np.linalg.norm(self.offsets, axis=1)
+
+    @property
+    def body(self) -> Body:
+        return Body(self.names, self.parents, self.bone_lengths())
 
     def resample(self, fps: float) -> "Motion":
         """The same motion at another frame rate.

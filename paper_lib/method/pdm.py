@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 from sklearn.decomposition import PCA
 
-from .errors import ParameterError
-from .validation import as_data_matrix, check_range
+from ..errors import ParameterError
+from .._validation import as_data_matrix, check_range
 
 
 class LinearPDM:
@@ -42,10 +42,10 @@ class LinearPDM:
         check_range("variance_kept", self.variance_kept, 0, 1, low_open=True)
         check_range("bound", self.bound, 0, low_open=True)
         X = as_data_matrix(X, min_rows=2)
+        if np.ptp(X, axis=0).max() == 0:
+            raise ParameterError("X has no variance: every frame is the same shape")
         pca = PCA(svd_solver="full").fit(X)
         self.spectrum_ = pca.explained_variance_
-        if self.spectrum_.sum() <= 0:
-            raise ParameterError("X has no variance: every frame is the same shape")
         ratio = np.cumsum(self.spectrum_) / self.spectrum_.sum()
         self.n_modes_ = int(np.searchsorted(ratio, self.variance_kept - 1e-12) + 1)
         self.mean_ = pca.mean_

@@ -25,11 +25,11 @@ from pathlib import Path
 
 import pooch
 
-from .atomic import atomic_path
+from .._atomic import atomic_path
 from .bvh import Motion, read_bvh
-from .errors import ChecksumError, DataUnavailableError, UnknownTrialError
+from ..errors import ChecksumError, DataUnavailableError, UnknownTrialError
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 REGISTRY = ROOT / "data" / "trials.tsv"
 CACHE_ENV = "PAPER_LIB_DATA_CACHE"
 MIRROR_ENV = "PAPER_LIB_DATA_MIRROR"

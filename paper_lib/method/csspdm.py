@@ -15,10 +15,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from .clustering import kmeans
-from .errors import ParameterError
-from .validation import as_data_matrix, check_range
+from ..errors import ParameterError
+from .._validation import as_data_matrix, check_range
 
 
 def fuzzy_c_means(B, centres, m: float = 2.0, max_iter: int = 300, tol: float = 1e-7):
@@ -126,8 +127,9 @@ class CSSPDM:
         check_range("patch_variance_kept", self.patch_variance_kept, 0, 1, low_open=True)
         if self.n_clusters > B.shape[0]:
             raise ParameterError(f"n_clusters={self.n_clusters} is larger than the number of frames ({B.shape[0]})")
-        start = kmeans(B, self.n_clusters, self.n_init, self.random_state).cluster_centers_
-        self.centres_, self.memberships_, self.n_iter_ = fuzzy_c_means(B, start, self.fuzziness)
+        with threadpool_limits(1):  # deterministic whatever the load (see clustering)
+            start = kmeans(B, self.n_clusters, self.n_init, self.random_state).cluster_centers_
+            self.centres_, self.memberships_, self.n_iter_ = fuzzy_c_means(B, start, self.fuzziness)
         self.labels_ = self.memberships_.argmax(axis=1)
         self.patches_ = tuple(
             fit_patch(B[self.labels_ == k], np.flatnonzero(self.labels_ == k), self.bound,
@@ -135,6 +137,11 @@ class CSSPDM:
             for k in range(self.n_clusters)
         )
         return self
+
+    @property
+    def means_(self) -> np.ndarray:
+        """The patch means (k, t): the cluster means the key frames are taken from."""
+        return np.array([p.mean for p in self.patches_])
 
     def closest_allowable(self, B):
         """(closest allowable points, index of the patch each came from) for rows of B."""

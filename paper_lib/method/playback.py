@@ -1,6 +1,7 @@
 """Playback: step 8 (section 3.4, Figs. 10-11).
 
-The patch means along the highest-probability cycle are the key frames. Linear
+The patch means along the highest-probability cycle are the key frames
+(:meth:`MotionModel.key_frames <paper_lib.method.model.MotionModel.key_frames>`). Linear
 interpolation between consecutive key frames smooths the animation but bends the body
 slightly (a straight line between two poses is not a pose); projecting each interpolated
 frame to the closest allowable shape of the CSSPDM reduces that. Two deformity measures
@@ -13,14 +14,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.interpolate import CubicSpline
 
-from .errors import ParameterError
-from .validation import as_data_matrix, check_range
-
-
-def key_frames(csspdm, cycle) -> np.ndarray:
-    """Patch means (in the reduced space) along the cycle, in order: (len(cycle), t)."""
-    return np.array([csspdm.patches_[s].mean for s in cycle])
-
+from ..errors import ParameterError
+from .._validation import as_data_matrix
 
 KINDS = ("linear", "cubic")
 
@@ -44,18 +39,6 @@ def through_keys(keys, durations, times, closed: bool = True, kind: str = "linea
     if kind == "cubic" and len(keys) >= 3:
         return CubicSpline(knots, pts, bc_type="periodic" if closed else "not-a-knot")(t)
     return np.column_stack([np.interp(t, knots, pts[:, d]) for d in range(pts.shape[1])])
-
-
-def interpolate(keys, n_frames: int, durations=None, closed: bool = True, kind: str = "linear") -> np.ndarray:
-    """``n_frames`` frames at equal times over one pass through the key frames (see
-    :func:`through_keys`); each key lasts ``durations[i]`` (equal by default; pass the
-    chain's dwell times to play the cycle at the model's own speed)."""
-    keys = as_data_matrix(keys, name="keys")
-    check_range("n_frames", n_frames, 1, integer=True)
-    durations = np.ones(len(keys)) if durations is None else np.asarray(durations, dtype=float)
-    total = float(np.sum(durations if closed else durations[:-1]))
-    t = np.arange(n_frames) * total / (n_frames if closed else max(n_frames - 1, 1))
-    return through_keys(keys, durations, t, closed, kind)
 
 
 def roughness(B, frame_time: float) -> float:

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .errors import ParameterError
+from ..errors import ParameterError
 
 ALIGNMENTS = ("none", "root-horizontal", "procrustes")
 
@@ -77,7 +77,7 @@ def _kabsch(P, Q):
 def shape_matrix(motions, alignment: str = "root-horizontal", root: int = 0,
                  procrustes_iterations: int = 20) -> TrainingSet:
     """Stack one or more motions into an aligned training matrix (see module docstring)."""
-    from .bvh import Motion
+    from ..data.bvh import Motion
 
     if isinstance(motions, Motion):
         motions = [motions]

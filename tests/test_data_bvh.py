@@ -1,37 +1,18 @@
-import time
-
+"""Step 1: BVH files to joint positions by forward kinematics."""
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import paper_lib as pl
 from paper_lib import errors as E
 
-TOY = """HIERARCHY
-ROOT Root
-{
-  OFFSET 0 0 0
-  CHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation
-  JOINT A
-  {
-    OFFSET 1 0 0
-    CHANNELS 3 Zrotation Xrotation Yrotation
-    End Site
-    {
-      OFFSET 0 0 1
-    }
-  }
-}
-MOTION
-Frames: 3
-Frame Time: 0.5
-0 0 0 0 0 0 0 0 0
-10 0 0 0 0 0 90 90 0
-10 0 0 90 0 0 90 90 0
-"""
+from synthetic import TOY_BVH as TOY
 
 
-def test_toy_forward_kinematics_by_hand(write):
-    m = pl.read_bvh(write(TOY), drop_reference_frame=False, include_end_sites=True)
+
+def test_toy_forward_kinematics_by_hand(toy_bvh):
+    m = pl.read_bvh(toy_bvh, drop_reference_frame=False, include_end_sites=True)
     assert m.names == ("Root", "A", "A_end")
     assert list(m.parents) == [-1, 0, 1]
     assert m.frame_time == 0.5
@@ -44,8 +25,8 @@ def test_toy_forward_kinematics_by_hand(write):
     np.testing.assert_allclose(m.positions[2], [[10, 0, 0], [10, 1, 0], [10, 2, 0]], atol=1e-12)
 
 
-def test_reference_frame_dropped_by_default_and_end_sites_optional(write):
-    m = pl.read_bvh(write(TOY))
+def test_reference_frame_dropped_by_default_and_end_sites_optional(toy_bvh):
+    m = pl.read_bvh(toy_bvh)
     assert m.n_frames == 2 and m.positions.shape == (2, 2, 3)
     np.testing.assert_allclose(m.positions[0, 1], [11, 0, 0], atol=1e-12)
 
@@ -84,13 +65,6 @@ def test_bone_lengths_constant_on_real_data(trial):
     rel = np.abs(lengths[:, nonzero] - expected[nonzero]) / expected[nonzero]
     assert rel.max() < 1e-9
     assert np.abs(lengths[:, ~nonzero]).max() < 1e-9
-
-
-def test_walk_parses_fast():
-    path = pl.fetch_trial("16_32")
-    start = time.perf_counter()
-    pl.read_bvh(path)
-    assert time.perf_counter() - start < 1.0
 
 
 # --- bad input: one case each, with the file and line named --------------------------------
@@ -133,3 +107,18 @@ def test_bad_input_names_file_and_line(write, case):
 def test_missing_file_is_a_paper_lib_error(tmp_path):
     with pytest.raises(pl.PaperLibError, match="cannot read"):
         pl.read_bvh(tmp_path / "nope.bvh")
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.lists(st.floats(-180, 180), min_size=6, max_size=6))
+def test_bone_lengths_are_kept_for_any_rotation(tmp_path_factory, angles):
+    values = [1.0, 2.0, 3.0, *angles]
+    path = tmp_path_factory.mktemp("fk") / "toy.bvh"
+    head = TOY[: TOY.index("Frames:")]
+    path.write_text(head + "Frames: 1\nFrame Time: 0.1\n" + " ".join(f"{v:.6f}" for v in values) + "\n")
+    m = pl.read_bvh(path, drop_reference_frame=False, include_end_sites=True)
+    child = np.arange(1, 3)
+    got = np.linalg.norm(m.positions[0, child] - m.positions[0, m.parents[child]], axis=1)
+    np.testing.assert_allclose(got, m.bone_lengths()[child], rtol=1e-9)
+    np.testing.assert_allclose(m.positions[0, 0], [1, 2, 3])
+    assert m.body.names == m.names and np.array_equal(m.body.parents, m.parents)

@@ -1,9 +1,10 @@
+"""Step 1: the checksummed registry of CMU trials (cache, mirror, upstream)."""
 import shutil
 
 import pytest
 
 import paper_lib as pl
-from paper_lib import data
+from paper_lib.data import trials as data
 from paper_lib import errors as E
 
 

@@ -7,9 +7,6 @@ timestamps or software strings, so the files are byte-identical from run to run.
 
 from __future__ import annotations
 
-import os
-from pathlib import Path
-
 import matplotlib
 
 matplotlib.rcParams.update({"svg.hashsalt": "paper_lib", "figure.dpi": 100, "savefig.dpi": 100,
@@ -19,25 +16,22 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
 
-from .atomic import atomic_path  # noqa: E402
+from .._atomic import atomic_path  # noqa: E402
+from .reference import check, figures_dir  # noqa: E402
 from .render import render_strip, render_trajectory  # noqa: E402
 
-ROOT = Path(__file__).resolve().parent.parent
-FIGURES_ENV = "PAPER_LIB_FIGURES_DIR"
 FORMATS = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
 
 
-def figures_dir() -> Path:
-    return Path(os.environ.get(FIGURES_ENV) or ROOT / "figures")
-
-
 def publish(fig, name: str):
-    """Write ``name``.png and ``name``.svg (to a temporary file, then renamed) and return fig."""
+    """Write ``name``.png and ``name``.svg (to a temporary file, then renamed) and return fig;
+    under the test suite, check them against the committed figures (see :mod:`.reference`)."""
     out = figures_dir()
     out.mkdir(parents=True, exist_ok=True)
     for fmt, metadata in FORMATS.items():
         with atomic_path(out / f"{name}.{fmt}") as tmp:
             fig.savefig(tmp, format=fmt, metadata=metadata)
+        check(out / f"{name}.{fmt}")
     plt.close(fig)
     return fig
 
@@ -72,7 +66,7 @@ def _strip_figure(rows):
 def fig_training_strip(motion, n_poses=8, title=""):
     """Figures 2 and 3: poses sampled evenly through a trial."""
     idx = np.linspace(0, motion.n_frames - 1, n_poses).round().astype(int)
-    image = render_strip(motion.positions[idx], motion.parents, motion.names)
+    image = render_strip(motion.positions[idx], motion.body)
     return _strip_figure([(title, image, [f"{i * motion.frame_time:.2f} s" for i in idx])])
 
 
@@ -100,12 +94,11 @@ def fig04_spectrum(models: dict, n_show=15):
 
 def fig05_modes(model, n_modes=3, steps=(-3, -1.5, 0, 1.5, 3), title=""):
     """Figure 5 (lost): the main linear modes, each from -3 to +3 sqrt(lambda_j)."""
-    m0 = model.motions_[0]
     rows = []
     for j in range(min(n_modes, model.pdm_.n_modes_)):
         B = np.zeros((len(steps), model.pdm_.n_modes_))
         B[:, j] = np.array(steps) * np.sqrt(model.pdm_.eigenvalues_[j])
-        image = render_strip(model.poses(B), m0.parents, m0.names)
+        image = render_strip(model.poses(B), model.body_)
         share = model.pdm_.eigenvalues_[j] / model.pdm_.spectrum_.sum()
         rows.append((f"{title} mode {j + 1} ({share:.0%} of the variance)", image,
                      [f"{s:+g} sqrt(lambda)" if s else "mean" for s in steps]))
@@ -155,7 +148,6 @@ def fig07_constraints(models: dict):
 def fig01_csspdm(model, n_patches=6, title=""):
     """Figure 1: the learnt CSSPDM: patch means with +-3 sqrt(lambda_1) along the first local
     mode ghosted behind them, for patches taken in order round the cycle."""
-    m0 = model.motions_[0]
     cycle = list(model.cycle_) or list(range(model.n_clusters_))
     chosen = [cycle[i] for i in np.linspace(0, len(cycle) - 1, min(n_patches, len(cycle))).round().astype(int)]
     B, slots, alpha = [], [], []
@@ -165,7 +157,7 @@ def fig01_csspdm(model, n_patches=6, title=""):
             B.append(p.mean + (sign * p.bounds[0] * p.modes[0] if len(p.bounds) else 0))
             slots.append(slot)
             alpha.append(a)
-    image = render_strip(model.poses(np.array(B)), m0.parents, m0.names, slots=slots, alpha=alpha)
+    image = render_strip(model.poses(np.array(B)), model.body_, slots=slots, alpha=alpha)
     return _strip_figure([(title, image, [f"patch {s}" for s in chosen])])
 
 
@@ -209,9 +201,8 @@ def fig09_transitions(models: dict):
 
 def fig_key_frames(model, title=""):
     """Figures 10 and 11: the patch means along the highest-probability cycle."""
-    m0 = model.motions_[0]
-    image = render_strip(model.poses(model.key_frames()), m0.parents, m0.names)
-    dwell = model.chain_.dwell_times()[list(model.cycle_)]
+    image = render_strip(model.poses(model.key_frames()), model.body_)
+    dwell = model.cycle_dwell_times()
     return _strip_figure([(title, image, [f"C{s}: {d:.0f} fr" for s, d in zip(model.cycle_, dwell)])])
 
 
@@ -223,7 +214,7 @@ def fig12_path(model, startup_states=(), title=""):
     fig, ax = plt.subplots(figsize=(5.6, 4.8))
     B = model.reduced_
     ax.plot(B[:, 0], B[:, 1], "-", lw=0.6, color="0.7", label="training frames")
-    means = np.array([p.mean for p in model.csspdm_.patches_])
+    means = model.csspdm_.means_
     ax.plot(means[:, 0], means[:, 1], "o", ms=4, color="0.25", label="cluster means")
     cyc = list(model.cycle_) + list(model.cycle_[:1])
     ax.plot(means[cyc, 0], means[cyc, 1], "-", color="red", lw=2, label="highest-probability cycle")
@@ -243,9 +234,9 @@ def fig12_path(model, startup_states=(), title=""):
 
 # --- beyond the paper: synthesis and sensitivity ------------------------------------------
 
-def fig_side_by_side(rows, parents, names, title=""):
+def fig_side_by_side(rows, body, title=""):
     """Strips of poses, one row per (label, poses (n, J, 3)), e.g. original over synthesised."""
-    return _strip_figure([(f"{title}{label}", render_strip(P, parents, names), [""] * len(P)) for label, P in rows])
+    return _strip_figure([(f"{title}{label}", render_strip(P, body), [""] * len(P)) for label, P in rows])
 
 
 def fig_period_error_vs_k(sweeps: dict, paper_k: dict):

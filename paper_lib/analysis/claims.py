@@ -11,8 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .periods import gait_onset
-from .playback import bone_length_error
+from .. import paper
 
 HOLDS, PARTLY, FAILS = "holds", "partly", "does not hold"
 
@@ -43,21 +42,21 @@ def _r(x, nd=3):
     return float(np.round(x, nd))
 
 
-def natural_k(run, walk, paper=(25, 30), tolerance=0.2) -> Claim:
+def natural_k(run, walk, paper_k=(paper.NATURAL_K["run"], paper.NATURAL_K["walk"]), tolerance=0.2) -> Claim:
     """Claim 1. Holds when both natural k are within ``tolerance`` (20%) of the paper's and
     the walk's is larger; partly when only the ordering holds."""
     kr, kw = run.cost_curve_.natural_k, walk.cost_curve_.natural_k
-    close = all(abs(o - p) <= tolerance * p for o, p in ((kr, paper[0]), (kw, paper[1])))
+    close = all(abs(o - p) <= tolerance * p for o, p in ((kr, paper_k[0]), (kw, paper_k[1])))
     verdict = _verdict(close, kw > kr)
     gain = lambda m, k: _r((m.cost_curve_.costs[k - 1] - m.cost_curve_.costs[k]) / m.cost_curve_.costs[0], 5)
     return Claim(1, "natural number of clusters: run 25, walk 30 (walk more, for its start-up)",
                  f"cost-curve rule '{run.cost_curve_.rule}', tol {run.cost_curve_.tol:.0%} of cost(1)",
-                 f"run {paper[0]}, walk {paper[1]}", f"run {kr}, walk {kw}", verdict,
+                 f"run {paper_k[0]}, walk {paper_k[1]}", f"run {kr}, walk {kw}", verdict,
                  {"gain of cluster k+1 at the paper's k (fraction of cost(1))":
-                      f"run {gain(run, paper[0])}, walk {gain(walk, paper[1])}",
+                      f"run {gain(run, paper_k[0])}, walk {gain(walk, paper_k[1])}",
                   "cost(paper's k) / cost(1)":
-                      f"run {_r(run.cost_curve_.cost_at(paper[0]) / run.cost_curve_.costs[0], 4)}, "
-                      f"walk {_r(walk.cost_curve_.cost_at(paper[1]) / walk.cost_curve_.costs[0], 4)}"})
+                      f"run {_r(run.cost_curve_.cost_at(paper_k[0]) / run.cost_curve_.costs[0], 4)}, "
+                      f"walk {_r(walk.cost_curve_.cost_at(paper_k[1]) / walk.cost_curve_.costs[0], 4)}"})
 
 
 def _self_stats(m):
@@ -87,8 +86,8 @@ def diagonal_dominance(run, walk) -> Claim:
 
 def startup_states(walk, majority=0.5, onset=None) -> tuple[int, ...]:
     """Clusters off the cycle most of whose frames (> ``majority``) come before gait onset."""
-    onset = gait_onset(walk.motions_[0]) if onset is None else onset
-    first = walk.training_.split(walk.labels_)[0]
+    onset = walk.gait_onset() if onset is None else onset
+    first = walk.sequence_labels()[0]
     states = []
     for s in range(walk.n_clusters_):
         frames = np.flatnonzero(first == s)
@@ -103,7 +102,7 @@ def self_starting(walk, quickly=3) -> Claim:
     paths = walk.chain_.paths()
     reach_cycle = sum(bool(p.cycle) for p in paths)
     on_dominant = sum(set(p.cycle) == set(walk.cycle_) for p in paths)
-    onset = gait_onset(walk.motions_[0])
+    onset = walk.gait_onset()
     starts = startup_states(walk, onset=onset)
     from_start = {s: walk.chain_.highest_probability_path(s) for s in starts}
     steps = {s: len(p.transient) for s, p in from_start.items()}
@@ -159,10 +158,10 @@ def too_many_clusters(model, ks=None) -> Claim:
     ks = list(ks or range(5, 3 * k0 + 1))
     fits = [model.with_clusters(k) for k in ks]
     cv = np.array([key_frame_spacing(f) for f in fits])
-    ratio = np.array([f.cycle_period_frames_ / f.data_period_.frames for f in fits])
+    ratio = 1 + np.array([f.period_error() for f in fits])
     has = np.isfinite(cv)
     rho = float(spearmanr(np.array(ks)[has], cv[has]).statistic)
-    beyond = (np.array(ks) > 2 * k0) & np.isfinite(ratio)
+    beyond = (np.array(ks) > paper.MULTIPLE_PERIOD_FACTOR * k0) & np.isfinite(ratio)
     multiple = bool(np.any(ratio[beyond] >= 1.5))
     verdict = _verdict(rho > 0, multiple)
     return Claim(5, "too many clusters: unequal key-frame spacing (jerky); above 2x natural k, multiples of the period",
@@ -173,18 +172,18 @@ def too_many_clusters(model, ks=None) -> Claim:
                  verdict, {"k without a cycle": [k for k, c in zip(ks, has) if not c], "k": ks, "spacing CV": [_r(c, 2) for c in cv], "period ratio": [_r(r, 2) for r in ratio]})
 
 
-def walk_cycle(walk, paper=(19, 30)) -> Claim:
+def walk_cycle(walk, paper_counts=(paper.WALK_CYCLE_STATES, paper.WALK_CLUSTERS), share=(0.5, 0.75)) -> Claim:
     """Claim 6. Holds when most (> half) of the off-cycle clusters are start-up clusters
-    and the cycle holds 50-75% of the clusters, as 19 of 30 (63%) does."""
+    and the cycle holds a ``share`` (50-75%) of the clusters, as 19 of 30 (63%) does."""
     k, n_cycle = walk.n_clusters_, len(walk.cycle_)
     off = [s for s in range(k) if s not in walk.cycle_]
     starts = startup_states(walk)
-    share = n_cycle / k
+    on_cycle = n_cycle / k
     most = len(off) > 0 and len(starts) > len(off) / 2
-    verdict = _verdict(most, 0.5 <= share <= 0.75)
+    verdict = _verdict(most, share[0] <= on_cycle <= share[1])
     return Claim(6, "walk: 19 of the 30 clusters lie on the cycle; most of the other 11 model the start-up",
                  "cycle length; off-cycle clusters whose frames are mostly before gait onset",
-                 f"{paper[0]} of {paper[1]} on the cycle", f"{n_cycle} of {k} on the cycle; "
+                 f"{paper_counts[0]} of {paper_counts[1]} on the cycle", f"{n_cycle} of {k} on the cycle; "
                  f"{len(starts)} of the {len(off)} others are start-up", verdict,
                  {"off-cycle": off, "start-up": list(starts)})
 
@@ -193,12 +192,11 @@ def projection_reduces_deformity(model) -> Claim:
     """Claim 7. Plays the cycle (key frames linearly interpolated at the model's timing) and
     measures bone-length error and distance to the nearest patch before and after projecting
     each frame to the closest allowable shape. Holds when both fall; partly when one does."""
-    raw = model.playback(project=False)
+    raw = model.synthesize(project=False)
     projected = model.csspdm_.closest_allowable(raw)[0]
     before, after = model.deformity(raw), model.deformity(projected)
-    m0 = model.motions_[0]
-    keys = float(bone_length_error(model.poses(model.key_frames()), m0.parents, m0.bone_lengths()).mean())
-    train = float(bone_length_error(model.poses(model.reduced_), m0.parents, m0.bone_lengths()).mean())
+    keys = float(model.bone_length_error(model.poses(model.key_frames())).mean())
+    train = float(model.bone_length_error(model.poses(model.reduced_)).mean())
     falls = [after[k] < before[k] for k in before]
     verdict = _verdict(*falls)
     return Claim(7, "interpolated frames deviate from the model; projection into the constrained space reduces it",

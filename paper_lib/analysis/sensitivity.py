@@ -1,0 +1,101 @@
+"""Sensitivity studies: how the results move with the choices the paper leaves open
+(variance kept, alignment, frame rate, seeds, k), and first- against second-order chains.
+
+Each study returns a list of :class:`Outcome` rows, one per setting;
+:func:`paper_lib.present.tables.outcomes_table` turns them into Markdown and
+:mod:`paper_lib.present.figures` plots them.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import paper
+from ..method import MotionModel
+from ..method.markov import SecondOrderChain
+
+
+@dataclass(frozen=True)
+class Outcome:
+    setting: str
+    n_modes: int
+    natural_k: int
+    k: int
+    cycle_length: int
+    data_period: float
+    cycle_period: float
+    period_error: float
+    frame_time: float
+
+
+def outcome(model: MotionModel, setting: str) -> Outcome:
+    data = model.data_period_.frames if model.data_period_ is not None else float("nan")
+    return Outcome(setting, model.pdm_.n_modes_, model.cost_curve_.natural_k, model.n_clusters_,
+                   len(model.cycle_), data, model.cycle_period_frames_, model.period_error(), model.frame_time_)
+
+
+def sweep(motions, parameter: str, values, **base) -> list[Outcome]:
+    """Fit once per value of one MotionModel parameter, the others at ``base`` (defaults)."""
+    return [outcome(MotionModel(**{**base, parameter: v}).fit(motions), f"{parameter}={v}") for v in values]
+
+
+def sweep_k(model: MotionModel, ks) -> list[Outcome]:
+    """Refit steps 5-7 at every k, keeping the model's PDM (steps 1-4)."""
+    return [outcome(model.with_clusters(int(k)), f"k={k}") for k in ks]
+
+
+def first_good_k(rows, tolerance: float = 0.05):
+    """The smallest k whose period error is within ``tolerance``, and stays so for the next two k."""
+    errs = np.array([abs(r.period_error) for r in rows])
+    ok = np.isfinite(errs) & (errs <= tolerance)
+    for i in range(len(rows) - 2):
+        if ok[i:i + 3].all():
+            return rows[i].k
+    return None
+
+
+def largest_period_ratio_beyond(rows, factor: float = paper.MULTIPLE_PERIOD_FACTOR) -> float | None:
+    """The largest model/data period ratio among rows with k > ``factor`` x the natural k
+    (the paper's "multiples of the period"); None when the sweep holds no such k."""
+    ratios = [1 + r.period_error for r in rows if r.k > factor * r.natural_k and np.isfinite(r.period_error)]
+    return max(ratios) if ratios else None
+
+
+ORDER_HEADERS = ("k", "order-1 cycle", "order-1 period error", "order-2 cycle",
+                 "order-2 error, order-1 dwell", "order-2 error, context dwell")
+
+
+@dataclass(frozen=True)
+class OrderComparison:
+    """First- against second-order chain at one k: cycle lengths and period errors, the
+    order-2 cycle timed by the first-order dwell times and by its own per-context ones."""
+
+    k: int
+    order1_cycle: int
+    order1_error: float
+    order2_cycle: int
+    order2_distinct: int
+    order2_error_order1_dwell: float
+    order2_error_context_dwell: float
+
+    def row(self):
+        def pct(x):
+            return f"{x:+.1%}" if np.isfinite(x) else "n/a"
+        return (self.k, self.order1_cycle, pct(self.order1_error),
+                f"{self.order2_cycle} ({self.order2_distinct} distinct)",
+                pct(self.order2_error_order1_dwell), pct(self.order2_error_context_dwell))
+
+
+def order_comparison(model: MotionModel, ks) -> list[OrderComparison]:
+    """First- against second-order chain at each k (see :class:`OrderComparison`)."""
+    rows = []
+    for k in ks:
+        m = model.with_clusters(int(k))
+        second = SecondOrderChain(int(k)).fit(m.sequence_labels())
+        cycle2 = second.dominant_cycle()
+        rows.append(OrderComparison(int(k), len(m.cycle_), m.period_error(), len(cycle2), len(set(cycle2)),
+                                    m.period_error(m.chain_.cycle_period(cycle2)),
+                                    m.period_error(second.cycle_period(cycle2))))
+    return rows

@@ -1,0 +1,94 @@
+"""Motion synthesis from a fitted model, evaluated and exported: beyond the paper, which
+suggests it ("a new sequence of random but related events can be produced which looks
+similar to the original").
+
+The motion itself comes from :meth:`MotionModel.synthesize
+<paper_lib.method.model.MotionModel.synthesize>` (``mode="cycle"``: the highest-probability
+cycle at the model's timing; ``mode="sample"``: a random walk of the chain). This module
+measures what it makes (:func:`evaluate`, :func:`smoothness`) and writes joint positions to
+files (:func:`save_positions`). Poses are in the aligned frame (root-horizontal: on the spot,
+as on a treadmill).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from .._atomic import atomic_path
+from ..errors import ParameterError
+from ..method.periods import data_period, mean_return_time
+from ..method.playback import KINDS, roughness
+
+
+@dataclass(frozen=True)
+class SynthesisCheck:
+    """One synthesised motion against its model: periods and deformity, raw -> projected."""
+
+    mode: str
+    data_period: int
+    model_period: float
+    synthesised_period: float
+    bone_length_error: tuple[float, float]
+    distance_to_model: tuple[float, float]
+
+
+def synthesised_period(model, B, mode: str, n_frames: int, random_state: int = 0) -> float:
+    """The period of synthesised motion: the autocorrelation period of B for the cycle; for
+    sampled motion, whose phase drifts with the random dwell times, the mean time between
+    returns to the cycle's first state over a sampled sequence of ``n_frames``."""
+    if mode == "cycle":
+        return float(data_period(B, min_period=max(2, int(round(0.3 / model.frame_time_)))).frames)
+    return mean_return_time(model.sample_labels(n_frames, random_state), model.cycle_[0])
+
+
+def evaluate(model, n_frames: int, modes=("cycle", "sample"), return_factor: int = 6) -> list[SynthesisCheck]:
+    """Synthesise ``n_frames`` in each mode and measure its period and deformity before and
+    after projection. Return times of sampled motion are counted over ``return_factor`` times
+    as many frames (a longer sample, a steadier mean)."""
+    rows = []
+    for mode in modes:
+        raw = model.synthesize(n_frames, mode=mode, project=False)
+        projected = model.csspdm_.closest_allowable(raw)[0]
+        before, after = model.deformity(raw), model.deformity(projected)
+        rows.append(SynthesisCheck(
+            mode, model.data_period_.frames, model.cycle_period_frames_,
+            synthesised_period(model, projected, mode, return_factor * n_frames),
+            (before["bone_length_error"], after["bone_length_error"]),
+            (before["distance_to_model"], after["distance_to_model"])))
+    return rows
+
+
+def smoothness(model, n_cycles: int = 2, kinds=KINDS) -> dict:
+    """Roughness (mean squared acceleration, reduced units per s^2) and deformity of the
+    projected cycle played with each curve through the key frames, by kind."""
+    n = n_cycles * int(model.cycle_period_frames_)
+    out = {}
+    for kind in kinds:
+        B = model.synthesize(n, kind=kind)
+        out[kind] = {"roughness": roughness(B, model.frame_time_), **model.deformity(B)}
+    return out
+
+
+def training_smoothness(model) -> dict:
+    """The same measures as :func:`smoothness` for the training frames in the model."""
+    return {"roughness": roughness(model.reduced_, model.frame_time_), **model.deformity(model.reduced_)}
+
+
+def save_positions(path, positions, body, frame_time):
+    """Write joint positions (n, J, 3) as .npz (with names, parents, frame_time) or .csv
+    (one row per frame, columns JOINT_x, JOINT_y, JOINT_z), through a temporary file."""
+    path = Path(path)
+    positions = np.asarray(positions, dtype=float)
+    if path.suffix not in (".npz", ".csv"):
+        raise ParameterError(f"{path}: positions are written as .npz or .csv")
+    with atomic_path(path) as tmp:
+        if path.suffix == ".npz":
+            np.savez_compressed(tmp, positions=positions, names=np.array(body.names),
+                                parents=np.asarray(body.parents), frame_time=frame_time)
+        else:
+            header = ",".join(f"{n}_{a}" for n in body.names for a in "xyz")
+            np.savetxt(tmp, positions.reshape(len(positions), -1), delimiter=",", header=header, comments="",
+                       fmt="%.5f")

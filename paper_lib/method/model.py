@@ -1,0 +1,245 @@
+"""The whole method in one estimator: the CSSPDM with temporal constraints (sections 2-3.4).
+
+``MotionModel().fit(motions)`` runs steps 1-8: shape matrix and alignment, linear PDM,
+k-means cost curve and natural k, fuzzy k-means patches, the Markov chain over clusters,
+its highest-probability cycle, and the data and model periods. Every choice the paper leaves
+open is a parameter here with a documented default.
+
+A fitted model is also the one face the analyses, figures and command line use: the
+skeleton it was trained on (:attr:`~MotionModel.body_`), its key frames and their dwell
+times, the period error, new motion (:meth:`~MotionModel.synthesize`) and the deformity of
+any frames.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from threadpoolctl import threadpool_limits
+
+from .. import paper
+from .._validation import check_range
+from ..data.bvh import Motion
+from ..errors import ParameterError
+from .clustering import cost_curve
+from .csspdm import CSSPDM
+from .markov import MarkovChain, runs
+from .pdm import LinearPDM
+from .periods import data_period, gait_onset
+from .playback import KINDS, bone_length_error, through_keys
+from .shapes import shape_matrix
+
+SYNTHESIS_MODES = ("cycle", "sample")
+# Fitted by steps 1-4 and shared, read-only, by every refit at another k (with_clusters).
+_STEPS_1_TO_4 = ("motions_", "frame_time_", "body_", "training_", "pdm_", "reduced_", "cost_curve_",
+                 "data_period_")
+
+
+class MotionModel:
+    """Learnt statistical model of a (cyclic) human motion.
+
+    Parameters
+    ----------
+    alignment : "none" | "root-horizontal" | "procrustes", default "root-horizontal"
+        See :mod:`paper_lib.method.shapes`.
+    variance_kept : float in (0, 1], default 0.95
+        Variance kept by the linear PDM (the paper's value is lost).
+    n_clusters : int or None, default None
+        Clusters of the CSSPDM; None uses the natural k of the cost curve.
+    k_max : int, default 40
+        The cost curve is computed for k = 1..k_max.
+    rule, tol : natural-k rule and its tolerance (see :mod:`paper_lib.method.clustering`).
+    fuzziness : float, default 2.0
+        Fuzzy k-means exponent.
+    bound : float, default 3.0
+        +-bound sqrt(lambda) limits, in the linear PDM and in every patch (the paper's 3).
+    n_init : int, default 10
+        k-means restarts (the paper does not say).
+    random_state : int, default 0
+        Seed of every random step.
+    fps : float or None, default None
+        Resample the motions to this frame rate first (None keeps the capture rate).
+    n_jobs : int or None, default None
+        Worker processes for the cost-curve sweep (None: one per available core). The
+        results are bit-identical for every value.
+    progress : bool, default False
+        Show a progress bar for the cost-curve sweep.
+
+    Attributes (after fit)
+    ----------------------
+    motions_, body_ (the first motion's skeleton), training_, pdm_, reduced_ (N, t),
+    cost_curve_, n_clusters_, csspdm_, labels_ (N,), chain_, cycle_, cycle_period_frames_,
+    data_period_ (None when the reduced trajectory shows no period), frame_time_.
+    """
+
+    def __init__(self, alignment="root-horizontal", variance_kept=0.95, n_clusters=None, k_max=40,
+                 rule="gain", tol=0.01, fuzziness=2.0, bound=paper.BOUND, n_init=10, random_state=0,
+                 fps=None, n_jobs=None, progress=False):
+        self.alignment = alignment
+        self.variance_kept = variance_kept
+        self.n_clusters = n_clusters
+        self.k_max = k_max
+        self.rule = rule
+        self.tol = tol
+        self.fuzziness = fuzziness
+        self.bound = bound
+        self.n_init = n_init
+        self.random_state = random_state
+        self.fps = fps
+        self.n_jobs = n_jobs
+        self.progress = progress
+
+    def get_params(self) -> dict:
+        """The constructor's parameters, as scikit-learn's estimators give them."""
+        return {name: getattr(self, name) for name in (
+            "alignment", "variance_kept", "n_clusters", "k_max", "rule", "tol", "fuzziness", "bound", "n_init",
+            "random_state", "fps", "n_jobs", "progress")}
+
+    def fit(self, motions) -> "MotionModel":
+        motions = [motions] if isinstance(motions, Motion) else list(motions)
+        if not motions:
+            raise ParameterError("MotionModel.fit needs at least one motion")
+        if self.fps is not None:
+            motions = [m.resample(self.fps) for m in motions]
+        rates = {round(m.frame_time, 9) for m in motions}
+        if len(rates) != 1:
+            raise ParameterError(f"all motions must share one frame rate (pass fps=...); got frame times {sorted(rates)}")
+        n_frames = sum(m.n_frames for m in motions)
+        if self.n_clusters is not None:
+            check_range("n_clusters", self.n_clusters, 1, integer=True)
+            if self.n_clusters > n_frames:
+                raise ParameterError(f"n_clusters={self.n_clusters} is larger than the number of frames ({n_frames})")
+        # One thread for every linear-algebra step: small problems, and results that do not
+        # depend on how many threads were free (the sweep parallelises across k instead).
+        with threadpool_limits(1):
+            self.motions_ = tuple(motions)
+            self.frame_time_ = motions[0].frame_time
+            self.body_ = motions[0].body
+            self.training_ = shape_matrix(motions, self.alignment)
+            self.pdm_ = LinearPDM(self.variance_kept, self.bound).fit(self.training_.X)
+            self.reduced_ = self.pdm_.project(self.training_.X)
+            k_max = min(self.k_max, self.training_.n_frames)
+            self.cost_curve_ = cost_curve(self.reduced_, k_max, self.n_init, self.random_state, self.rule,
+                                          self.tol, self.progress, self.n_jobs)
+            try:
+                # 0.3 s is shorter than any human stride, at whatever frame rate.
+                min_period = max(2, int(round(0.3 / self.frame_time_)))
+                self.data_period_ = data_period(self.training_.split(self.reduced_), min_period=min_period)
+            except ParameterError:  # not periodic in shape space (e.g. unaligned travel): no period
+                self.data_period_ = None
+        self.n_clusters_ = self.cost_curve_.natural_k if self.n_clusters is None else self.n_clusters
+        return self._fit_clusters()
+
+    def _fit_clusters(self) -> "MotionModel":
+        """Steps 5-7 at ``n_clusters_``: patches, Markov chain, cycle and its period."""
+        self.csspdm_ = CSSPDM(self.n_clusters_, self.fuzziness, self.bound, n_init=self.n_init,
+                              random_state=self.random_state).fit(self.reduced_)
+        self.labels_ = self.csspdm_.labels_
+        self.chain_ = MarkovChain(self.n_clusters_).fit(self.sequence_labels())
+        self.cycle_ = self.chain_.dominant_cycle()
+        self.cycle_period_frames_ = self.chain_.cycle_period(self.cycle_)
+        return self
+
+    def with_clusters(self, k: int) -> "MotionModel":
+        """A new model at k clusters: same parameters, steps 1-4 (PDM, cost curve, data period)
+        taken from this fit, steps 5-7 refitted. This model is left as it is."""
+        if not hasattr(self, "cost_curve_"):
+            raise ParameterError("with_clusters needs a fitted model: call fit first")
+        check_range("k", k, 1, self.training_.n_frames, integer=True)
+        other = MotionModel(**{**self.get_params(), "n_clusters": int(k)})
+        for name in _STEPS_1_TO_4:
+            setattr(other, name, getattr(self, name))
+        other.n_clusters_ = int(k)
+        return other._fit_clusters()
+
+    # --- periods ------------------------------------------------------------------------
+
+    def sequence_labels(self) -> list[np.ndarray]:
+        """The cluster label of every frame, one array per training sequence."""
+        return self.training_.split(self.labels_)
+
+    def gait_onset(self, sequence: int = 0) -> int:
+        """First frame of steady gait in a training sequence (see :func:`~paper_lib.method.periods.gait_onset`)."""
+        return gait_onset(self.motions_[sequence])
+
+    def cycle_dwell_times(self) -> np.ndarray:
+        """Expected frames per visit, 1 / (1 - p_ii), of each cluster on the cycle, in order."""
+        return self.chain_.dwell_times()[list(self.cycle_)]
+
+    def period_error(self, period_frames: float | None = None) -> float:
+        """(period - data period) / data period, for the cycle's period or a given one (e.g.
+        another chain's); NaN when the data have no period."""
+        period = self.cycle_period_frames_ if period_frames is None else period_frames
+        if self.data_period_ is None:
+            return float("nan")
+        return (period - self.data_period_.frames) / self.data_period_.frames
+
+    # --- playback and synthesis ---------------------------------------------------------
+
+    def key_frames(self) -> np.ndarray:
+        """The cycle's key frames (patch means, in order) as reduced coordinates (len(cycle), t)."""
+        return self.csspdm_.means_[list(self.cycle_)]
+
+    def poses(self, B) -> np.ndarray:
+        """Reduced coordinates back to (n, J, 3) poses in the aligned frame."""
+        return self.training_.to_poses(self.pdm_.reconstruct(B))
+
+    def sample_labels(self, n_frames: int, random_state: int = 0) -> np.ndarray:
+        """A label sequence sampled from the chain, starting on the cycle's first state."""
+        self._require_cycle()
+        return self.chain_.sample(n_frames, start=self.cycle_[0], random_state=random_state)
+
+    def synthesize(self, n_frames: int | None = None, mode: str = "cycle", kind: str = "linear",
+                   project: bool = True, random_state: int = 0) -> np.ndarray:
+        """New motion as reduced coordinates (n_frames, t); :meth:`poses` turns it into joints.
+
+        ``mode="cycle"``: the highest-probability cycle, key frames held for their dwell times,
+        repeated (by default one pass: the cycle's period, rounded); ``mode="sample"``: a label
+        sequence sampled from the chain, the visited patch means held for the sampled
+        durations. ``kind``: straight lines between key frames (the paper's playback) or a
+        cubic spline (see :func:`~paper_lib.method.playback.through_keys`). ``project``: move
+        each frame to its closest allowable shape (section 3.4)."""
+        self._require_cycle()
+        if mode not in SYNTHESIS_MODES:
+            raise ParameterError(f"mode must be one of {', '.join(SYNTHESIS_MODES)}; got {mode!r}")
+        if kind not in KINDS:
+            raise ParameterError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
+        n = int(round(self.cycle_period_frames_)) if n_frames is None else n_frames
+        check_range("n_frames", n, 1, integer=True)
+        times = np.arange(n)
+        if mode == "cycle":
+            B = through_keys(self.key_frames(), self.cycle_dwell_times(), times, closed=True, kind=kind)
+        else:
+            visited, frames = runs(self.sample_labels(n, random_state))
+            B = through_keys(self.csspdm_.means_[visited], frames, times, closed=False, kind=kind)
+        return self.csspdm_.closest_allowable(B)[0] if project else B
+
+    def _require_cycle(self):
+        if not self.cycle_:
+            raise ParameterError("the model has no cycle (every path ends in a dead end): nothing to play back")
+
+    # --- deformity ----------------------------------------------------------------------
+
+    def bone_length_error(self, poses) -> np.ndarray:
+        """Mean relative bone-length error of each pose (n, J, 3) against the training skeleton."""
+        return bone_length_error(poses, self.body_.parents, self.body_.bone_lengths)
+
+    def deformity(self, B) -> dict:
+        """Mean bone-length error (relative) and mean distance to the nearest patch of frames B."""
+        return {
+            "bone_length_error": float(self.bone_length_error(self.poses(B)).mean()),
+            "distance_to_model": float(self.csspdm_.distance_to_model(B).mean()),
+        }
+
+    def summary(self) -> dict:
+        """The key numbers, as plain Python values (for JSON)."""
+        return {
+            "natural_k": int(self.cost_curve_.natural_k),
+            "n_clusters": int(self.n_clusters_),
+            "n_frames": int(self.training_.n_frames),
+            "n_modes": int(self.pdm_.n_modes_),
+            "cycle": [int(s) for s in self.cycle_],
+            "cycle_period_frames": round(float(self.cycle_period_frames_), 3),
+            "data_period_frames": None if self.data_period_ is None else int(self.data_period_.frames),
+            "frame_time": float(self.frame_time_),
+        }
+

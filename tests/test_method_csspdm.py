@@ -1,0 +1,43 @@
+"""Step 5: fuzzy k-means and one PCA patch per cluster (the CSSPDM)."""
+import numpy as np
+import pytest
+
+from paper_lib.errors import ParameterError
+from paper_lib.method.csspdm import CSSPDM, fuzzy_c_means
+
+from synthetic import fit_chain, loop
+
+
+def test_patch_projection_is_idempotent_and_respects_bounds():
+    _, B, cs, _ = fit_chain(loop(), 8)
+    c1, which = cs.closest_allowable(2.5 * B[:50])
+    c2, _ = cs.closest_allowable(c1)
+    np.testing.assert_allclose(c2, c1, atol=1e-9)
+    assert cs.is_allowable(c1).all()
+    for i, w in enumerate(which):
+        assert np.all(np.abs(cs.patches_[w].coefficients(c1[i])) <= cs.patches_[w].bounds + 1e-9)
+
+
+def test_same_seed_same_labels_and_means():
+    _, _, cs1, _ = fit_chain(loop(seed=3), 8, seed=2)
+    _, _, cs2, _ = fit_chain(loop(seed=3), 8, seed=2)
+    np.testing.assert_array_equal(cs1.labels_, cs2.labels_)
+    np.testing.assert_array_equal(cs1.means_, np.array([p.mean for p in cs1.patches_]))
+
+
+def test_fuzzy_c_means_finds_two_separated_blobs():
+    rng = np.random.default_rng(0)
+    B = np.r_[rng.normal(0, 0.1, (50, 2)), rng.normal(5, 0.1, (50, 2))]
+    centres, U, _ = fuzzy_c_means(B, [[1.0, 1.0], [4.0, 4.0]])
+    np.testing.assert_allclose(centres, [[0, 0], [5, 5]], atol=0.1)
+    np.testing.assert_allclose(U.sum(axis=1), 1)
+    assert (U.argmax(axis=1) == np.r_[np.zeros(50), np.ones(50)]).all()
+
+
+@pytest.mark.parametrize("make, message", [
+    (lambda B: CSSPDM(1000).fit(B), "n_clusters=1000 is larger than the number of frames"),
+    (lambda B: CSSPDM(3, fuzziness=1.0).fit(B), r"fuzziness must be in \(1"),
+])
+def test_bad_parameters_raise_clear_errors(make, message):
+    with pytest.raises(ParameterError, match=message):
+        make(loop()[:, :2])

@@ -1,0 +1,98 @@
+"""MotionModel: steps 1-8 in one estimator, and the face the analyses use."""
+import numpy as np
+import pytest
+
+import paper_lib as pl
+from paper_lib.errors import ParameterError
+from paper_lib.method.periods import data_period
+
+
+@pytest.fixture(scope="module")
+def run():
+    return pl.load_trial("16_35")
+
+
+@pytest.fixture(scope="module")
+def run_model(run):
+    return pl.MotionModel().fit(run)
+
+
+def test_package_exports_the_model():
+    from paper_lib.method import MotionModel
+
+    assert pl.MotionModel is MotionModel and "MotionModel" in pl.__all__
+
+
+def test_fit_is_bit_identical_for_any_number_of_workers(run, run_model):
+    one = pl.MotionModel(n_jobs=1).fit(run)
+    np.testing.assert_array_equal(one.cost_curve_.costs, run_model.cost_curve_.costs)
+    np.testing.assert_array_equal(one.labels_, run_model.labels_)
+    np.testing.assert_array_equal(one.csspdm_.means_, run_model.csspdm_.means_)
+
+
+def test_with_clusters_refits_steps_5_to_7_and_leaves_the_model_alone(run_model):
+    before = (run_model.n_clusters_, run_model.cycle_, run_model.labels_.copy())
+    other = run_model.with_clusters(15)
+    assert other is not run_model and other.n_clusters == other.n_clusters_ == 15
+    assert (run_model.n_clusters_, run_model.cycle_) == before[:2] and run_model.n_clusters is None
+    np.testing.assert_array_equal(run_model.labels_, before[2])
+    assert other.pdm_ is run_model.pdm_ and other.cost_curve_ is run_model.cost_curve_
+    assert other.csspdm_ is not run_model.csspdm_ and len(other.csspdm_.patches_) == 15
+    fresh = pl.MotionModel(n_clusters=15).fit(run_model.motions_)
+    np.testing.assert_array_equal(fresh.labels_, other.labels_)
+    with pytest.raises(ParameterError, match="k must be in"):
+        run_model.with_clusters(0)
+    with pytest.raises(ParameterError, match="fitted model"):
+        pl.MotionModel().with_clusters(3)
+
+
+def test_face_skeleton_key_frames_dwell_and_period(run, run_model):
+    m = run_model
+    assert m.body_.names == run.names and np.array_equal(m.body_.parents, run.parents)
+    np.testing.assert_array_equal(m.body_.bone_lengths, run.bone_lengths())
+    np.testing.assert_array_equal(m.key_frames(), m.csspdm_.means_[list(m.cycle_)])
+    assert m.cycle_dwell_times().sum() == pytest.approx(m.cycle_period_frames_)
+    data = m.data_period_.frames
+    assert m.period_error() == pytest.approx((m.cycle_period_frames_ - data) / data)
+    assert m.period_error(2 * data) == pytest.approx(1.0)
+    assert m.sequence_labels()[0].shape == (run.n_frames,)
+
+
+def test_bone_length_error_is_zero_on_the_captured_poses(run, run_model):
+    assert run_model.bone_length_error(run.positions).max() < 1e-9
+    stretched = run.positions * 1.1
+    np.testing.assert_allclose(run_model.bone_length_error(stretched), 0.1, rtol=1e-6)
+
+
+def test_cycle_synthesis_repeats_with_the_model_period(run_model):
+    B = run_model.synthesize(1000)
+    assert B.shape == (1000, run_model.pdm_.n_modes_)
+    assert abs(data_period(B).frames - run_model.cycle_period_frames_) <= 2
+    assert run_model.csspdm_.is_allowable(B).all()
+    assert len(run_model.synthesize()) == round(run_model.cycle_period_frames_)  # one pass by default
+
+
+def test_sampled_synthesis_is_seeded_and_allowable(run_model):
+    a = run_model.synthesize(500, mode="sample", random_state=3)
+    np.testing.assert_array_equal(a, run_model.synthesize(500, mode="sample", random_state=3))
+    assert not np.array_equal(a, run_model.synthesize(500, mode="sample", random_state=4))
+    assert run_model.csspdm_.is_allowable(a).all()
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"mode": "dance"}, "mode must be one of"),
+    ({"kind": "quintic"}, "kind must be one of"),
+    ({"n_frames": 0}, "n_frames"),
+])
+def test_bad_synthesis_arguments(run_model, kwargs, message):
+    with pytest.raises(ParameterError, match=message):
+        run_model.synthesize(**kwargs)
+
+
+def test_bad_fit_arguments(run):
+    with pytest.raises(ParameterError, match="at least one motion"):
+        pl.MotionModel().fit([])
+    with pytest.raises(ParameterError, match="larger than the number of frames"):
+        pl.MotionModel(n_clusters=10_000).fit(run)
+    with pytest.raises(ParameterError, match="one frame rate"):
+        pl.MotionModel().fit([run, run.resample(60)])
