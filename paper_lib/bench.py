@@ -49,13 +49,19 @@ def _new_sweep(B):
     return cost_curve(B, K_MAX, N_INIT, 0).costs
 
 
-def _pair(B):
-    """Median seconds of the old and the new sweep, alternated so both see the same load."""
+def _pair(B, results):
+    """Median seconds of the old and the new sweep, alternated so both see the same load;
+    every run's costs are added to ``results`` (old, new) for the determinism check."""
     old, new = [], []
     for _ in range(REPEAT):
-        old.append(_time(lambda: _old_sweep(B)))
-        new.append(_time(lambda: _new_sweep(B)))
+        old.append(_time(lambda: results[0].append(_old_sweep(B))))
+        new.append(_time(lambda: results[1].append(_new_sweep(B))))
     return statistics.median(old), statistics.median(new)
+
+
+def _distinct(runs) -> int:
+    """How many different cost curves (bit for bit) the runs gave."""
+    return len({r.tobytes() for r in runs})
 
 
 def sweep_comparison():
@@ -70,11 +76,12 @@ def sweep_comparison():
           f"{N_INIT} restarts, {available_cores()} cores; median of {REPEAT}")
     print(f"  first call, starting the worker processes: {startup:.2f} s (once per Python process)")
     print(f"  new costs bit-identical to one process: {same}; equal to the old way's within 1e-12: {close}")
-    old_idle, new_idle = _pair(B)
+    results = ([], [])
+    old_idle, new_idle = _pair(B, results)
     busy = subprocess.Popen([sys.executable, "-c", "while True: pass"])
     try:
         time.sleep(0.5)
-        old_busy, new_busy = _pair(B)
+        old_busy, new_busy = _pair(B, results)
     finally:
         busy.kill()
         busy.wait()
@@ -84,6 +91,8 @@ def sweep_comparison():
     print(f"  speed-up idle (old/new): {old_idle / new_idle:.2f} (target >= 1.6); "
           f"new slowed by a busy process: {new_busy / new_idle:.2f} (target <= 1.3); "
           f"new busy against old idle: {new_busy / old_idle:.2f}")
+    print(f"  determinism over the {2 * REPEAT} runs of each (idle and busy): old way gave "
+          f"{_distinct(results[0])} different cost curves, new way {_distinct(results[1])}")
 
 
 def main():

@@ -103,10 +103,11 @@ def execute_notebook(path: Path, timeout: int, kernel_dir: str) -> float:
     for cell in nb.cells:
         cell.metadata.pop("execution", None)
     try:
-        # IPC transport: a local kernel needs no TCP port; no timing metadata: stable files.
+        # IPC transport: a local kernel needs no TCP port. No timing metadata, and streams merged
+        # (a busy machine splits one print into several outputs): stable files.
         config = Config({"KernelManager": {"transport": "ipc", "ip": str(Path(kernel_dir) / path.stem)}})
         NotebookClient(nb, config=config, kernel_name="python3", timeout=timeout, record_timing=False,
-                       resources={"metadata": {"path": str(path.parent)}}).execute()
+                       coalesce_streams=True, resources={"metadata": {"path": str(path.parent)}}).execute()
     except CellExecutionError as exc:
         raise PaperLibError(f"{path}: a cell failed ({exc.ename}: {exc.evalue}); the notebook was not rewritten") from None
     with atomic_path(path) as tmp:
