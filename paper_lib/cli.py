@@ -77,13 +77,17 @@ def _synthesize(args):
     print(out)
 
 
+def _requirements(path) -> list[str]:
+    """Modules a notebook declares in its metadata ``paper_lib.requires`` (optional extras)."""
+    return json.loads(Path(path).read_text()).get("metadata", {}).get("paper_lib", {}).get("requires", [])
+
+
 def missing_requirements(path) -> list[str]:
-    """Modules a notebook declares in metadata ``paper_lib.requires`` that are not installed
-    (optional extras such as hmmlearn): such a notebook is skipped, not failed."""
+    """Declared modules that are not installed (such as hmmlearn): such a notebook is skipped,
+    not failed."""
     import importlib.util
 
-    meta = json.loads(Path(path).read_text()).get("metadata", {}).get("paper_lib", {})
-    return [m for m in meta.get("requires", []) if importlib.util.find_spec(m) is None]
+    return [m for m in _requirements(path) if importlib.util.find_spec(m) is None]
 
 
 def runnable_notebooks() -> list[Path]:
@@ -140,8 +144,10 @@ def _figures(args):
     kernel_dir = tempfile.mkdtemp(prefix="paper_lib_kernels_")
     print(f"executing {len(paths)} notebooks, {jobs} at a time")
     with ProcessPoolExecutor(max_workers=jobs) as pool:
-        # The beyond-the-paper notebooks (the last) are the longest: start them first.
-        futures = {pool.submit(execute_notebook, p, args.timeout, kernel_dir): p for p in reversed(paths)}
+        # The beyond-the-paper notebooks (the last) are the longest: start them first, but the
+        # optional ones (which declare extra requirements) after the rest.
+        order = sorted(paths, key=lambda p: (bool(_requirements(p)), -paths.index(p)))
+        futures = {pool.submit(execute_notebook, p, args.timeout, kernel_dir): p for p in order}
         failed = []
         for i, future in enumerate(as_completed(futures), 1):
             try:
