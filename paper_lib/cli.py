@@ -41,13 +41,24 @@ def _model(args, progress):
                        progress=progress).fit(resolve_motions(args.motions))
 
 
+def strict_json(obj) -> str:
+    """JSON that every parser accepts: NaN or infinity raise instead of being written."""
+    return json.dumps(obj, allow_nan=False)
+
+
 def _fit(args):
     summary = _model(args, progress=not args.json).summary()
     if args.json:
-        print(json.dumps(summary))
+        print(strict_json(summary))
         return
     for key, value in summary.items():
-        print(f"{key:>20}: {value}")
+        if key not in ("warnings", "dropped_reference_pose"):
+            print(f"{key:>20}: {value}")
+    for item, dropped in zip(args.motions, summary["dropped_reference_pose"]):
+        if dropped:
+            print(f"{item}: the first motion line is a reference pose and was left out")
+    for warning in summary["warnings"]:
+        print(f"warning: {warning}")
 
 
 def _synthesize(args):

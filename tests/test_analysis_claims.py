@@ -122,7 +122,7 @@ def _refits(natural, spacing_cv, ratio_above_2k):
         keys = np.c_[np.cumsum(gap), np.zeros(4)]
         ratio = ratio_above_2k if k > 2 * natural else 1.0
         return Toy([loop(range(4), 5)], data_period=20 / ratio, keys=keys)
-    return Toy([loop(range(4), 5)], n_clusters=natural, refit=refit)
+    return Toy([loop(range(4), 5)], n_clusters=natural, refit=refit, data_period=20)
 
 
 def test_claim_5():
@@ -145,10 +145,24 @@ def test_claim_6():
 def test_claim_7():
     size = lambda B: {"bone_length_error": float(np.abs(B).mean()), "distance_to_model": float(np.abs(B).mean())}
     keys = np.zeros((4, 2))
-    walk = Toy([loop(range(4), 5)], keys=keys, deformity=size)
+    walk = Toy([loop(range(4), 5)], keys=keys, deformity=size, data_period=20)
     assert claims.projection_reduces_deformity(walk).verdict == claims.HOLDS
-    walk = Toy([loop(range(4), 5)], keys=keys, deformity=lambda B: {k: 1 / (1e-9 + v) for k, v in size(B).items()})
+    walk = Toy([loop(range(4), 5)], keys=keys, deformity=lambda B: {k: 1 / (1e-9 + v) for k, v in size(B).items()},
+               data_period=20)
     assert claims.projection_reduces_deformity(walk).verdict == claims.FAILS
+
+
+def test_period_claims_are_not_testable_without_a_period():
+    flat = Toy([loop(range(4), 5)], keys=np.zeros((4, 2)), n_clusters=4)
+    flat._refit = lambda k: flat
+    for claim in (claims.period({"gesture": flat}), claims.too_many_clusters(flat),
+                  claims.projection_reduces_deformity(flat)):
+        assert claim.verdict == claims.NOT_TESTABLE
+        assert "no period" in claim.evidence["why not testable"]
+    walk = Toy([loop(range(4), 5)], data_period=20)
+    walk._refit = lambda k: walk
+    mixed = claims.period({"gesture": flat, "walk": walk})
+    assert mixed.verdict == claims.HOLDS and mixed.evidence["gesture"].startswith("not testable")
 
 
 @pytest.mark.parametrize("verdicts, expected", [((True, True), claims.HOLDS), ((True, False), claims.PARTLY),

@@ -106,3 +106,34 @@ def test_notebook_with_a_missing_extra_is_skipped(tmp_path):
     assert missing_requirements(nb) == ["no_such_module_here"]
     nb.write_text(json.dumps({"metadata": {}}))
     assert missing_requirements(nb) == []
+
+
+def _strict(text):
+    def reject(constant):
+        raise ValueError(f"non-standard JSON constant {constant}")
+    return json.loads(text, parse_constant=reject)
+
+
+def test_json_is_strict_and_a_motion_without_a_cycle_says_so(tmp_path):
+    import bvh_fixtures as fx
+
+    gesture = tmp_path / "raise.bvh"
+    fx.write(gesture, fx.Layout(fps=30), 60, gesture=True)
+    out = run("fit", str(gesture), "--json")
+    assert out.returncode == 0, out.stderr
+    result = _strict(out.stdout)
+    assert result["data_period_frames"] is None and result["cycle_period_frames"] is None
+    assert any("not periodic" in w for w in result["warnings"])
+    assert result["dropped_reference_pose"] == [False]
+    plain = run("fit", str(gesture))
+    assert "warning: the motion is not periodic" in plain.stdout
+    cycle = run("synthesize", str(gesture), "--seconds", "1", "--out", str(tmp_path / "c.npz"))
+    assert cycle.returncode == 2 and "the cycle mode needs" in cycle.stderr and "sample" in cycle.stderr
+    sample = run("synthesize", str(gesture), "--seconds", "1", "--mode", "sample", "--out", str(tmp_path / "s.npz"))
+    assert sample.returncode == 0, sample.stderr
+
+
+def test_plain_fit_says_when_a_reference_pose_was_left_out():
+    out = run("fit", "16_35")
+    assert "16_35: the first motion line is a reference pose and was left out" in out.stdout
+    assert _strict(run("fit", "16_35", "--json").stdout)["dropped_reference_pose"] == [True]

@@ -12,7 +12,7 @@ from synthetic import TOY_BVH as TOY
 
 
 def test_toy_forward_kinematics_by_hand(toy_bvh):
-    m = pl.read_bvh(toy_bvh, drop_reference_frame=False, include_end_sites=True)
+    m = pl.read_bvh(toy_bvh, drop_reference_pose=False, include_end_sites=True)
     assert m.names == ("Root", "A", "A_end")
     assert list(m.parents) == [-1, 0, 1]
     assert m.frame_time == 0.5
@@ -25,17 +25,41 @@ def test_toy_forward_kinematics_by_hand(toy_bvh):
     np.testing.assert_allclose(m.positions[2], [[10, 0, 0], [10, 1, 0], [10, 2, 0]], atol=1e-12)
 
 
-def test_reference_frame_dropped_by_default_and_end_sites_optional(toy_bvh):
-    m = pl.read_bvh(toy_bvh)
-    assert m.n_frames == 2 and m.positions.shape == (2, 2, 3)
-    np.testing.assert_allclose(m.positions[0, 1], [11, 0, 0], atol=1e-12)
+def test_reference_pose_dropped_only_when_it_is_one(write):
+    # The toy's first two lines both have whole, mostly zero angles: no reference pose to drop.
+    toy = write(TOY)
+    m = pl.read_bvh(toy)
+    assert m.n_frames == 3 and not m.dropped_reference_pose
+    forced = pl.read_bvh(toy, drop_reference_pose=True)
+    assert forced.n_frames == 2 and forced.dropped_reference_pose and forced.positions.shape == (2, 2, 3)
+    np.testing.assert_allclose(forced.positions[0, 1], [11, 0, 0], atol=1e-12)
+    # A rest pose followed by captured (fractional) angles, as in CMU files: dropped.
+    captured = write(TOY.replace("10 0 0 0 0 0 90 90 0", "10 0 0 0.5 0 0 89.25 90.1 0")
+                        .replace("10 0 0 90 0 0 90 90 0", "10 0 0 88.8 0.3 0 90 90.7 0"), "cmu_like.bvh")
+    auto = pl.read_bvh(captured)
+    assert auto.n_frames == 2 and auto.dropped_reference_pose
+    assert pl.read_bvh(captured, drop_reference_pose=False).n_frames == 3
+    with pytest.raises(E.ParameterError, match="drop_reference_pose must be"):
+        pl.read_bvh(captured, drop_reference_pose="yes")
+
+
+def test_first_line_of_every_cmu_file_is_a_reference_pose():
+    from paper_lib.data.bvh import is_reference_pose
+
+    for trial in pl.registry():
+        m = pl.load_trial(trial, drop_reference_pose=False)
+        assert is_reference_pose(m.skeleton, m.values[0]), trial
+        assert not any(is_reference_pose(m.skeleton, row) for row in m.values[1:]), trial
+        auto = pl.load_trial(trial)
+        assert auto.dropped_reference_pose
+        np.testing.assert_array_equal(auto.positions, m.positions[1:])
 
 
 def test_resample_to_half_rate_keeps_every_other_frame(write):
     lines = TOY.replace("Frames: 3", "Frames: 5").replace("0.5", "0.25").rstrip("\n").split("\n")
     lines[-3:] = ["0 0 0 0 0 0 0 0 0", "1 0 0 10 0 0 20 0 0", "2 0 0 20 0 0 40 0 0",
                   "3 0 0 30 0 0 60 0 0", "4 0 0 40 0 0 80 0 0"]
-    m = pl.read_bvh(write("\n".join(lines) + "\n"), drop_reference_frame=False)
+    m = pl.read_bvh(write("\n".join(lines) + "\n"), drop_reference_pose=False)
     half = m.resample(2.0)
     assert half.n_frames == 3 and half.frame_time == 0.5
     np.testing.assert_allclose(half.positions, m.positions[::2], atol=1e-9)
@@ -45,17 +69,17 @@ def test_resample_to_half_rate_keeps_every_other_frame(write):
         m.resample(0)
 
 
-@pytest.mark.parametrize("trial", ["16_32", "16_35", "16_46"])
+@pytest.mark.parametrize("trial", sorted(pl.registry()))
 def test_real_trials_parse_with_manifest_frame_counts(trial):
     info = pl.registry()[trial]
     m = pl.load_trial(trial)
     assert m.n_frames == info.frames - 1  # the T-pose line is dropped
-    assert pl.load_trial(trial, drop_reference_frame=False).n_frames == info.frames
+    assert pl.load_trial(trial, drop_reference_pose=False).n_frames == info.frames
     assert m.positions.shape == (info.frames - 1, 31, 3)
     assert abs(m.frame_time - info.frame_time) < 1e-12
 
 
-@pytest.mark.parametrize("trial", ["16_32", "16_35", "16_46"])
+@pytest.mark.parametrize("trial", sorted(pl.registry()))
 def test_bone_lengths_constant_on_real_data(trial):
     m = pl.load_trial(trial, include_end_sites=True)
     child = np.arange(1, len(m.names))
@@ -116,7 +140,7 @@ def test_bone_lengths_are_kept_for_any_rotation(tmp_path_factory, angles):
     path = tmp_path_factory.mktemp("fk") / "toy.bvh"
     head = TOY[: TOY.index("Frames:")]
     path.write_text(head + "Frames: 1\nFrame Time: 0.1\n" + " ".join(f"{v:.6f}" for v in values) + "\n")
-    m = pl.read_bvh(path, drop_reference_frame=False, include_end_sites=True)
+    m = pl.read_bvh(path, drop_reference_pose=False, include_end_sites=True)
     child = np.arange(1, 3)
     got = np.linalg.norm(m.positions[0, child] - m.positions[0, m.parents[child]], axis=1)
     np.testing.assert_allclose(got, m.bone_lengths()[child], rtol=1e-9)

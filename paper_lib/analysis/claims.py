@@ -2,7 +2,9 @@
 
 Each function returns a :class:`Claim`: what was tested, the paper's number, ours, a
 verdict ("holds", "partly", "does not hold") and the evidence. The thresholds that turn
-numbers into verdicts are parameters with the defaults stated in each docstring.
+numbers into verdicts are parameters with the defaults stated in each docstring. A claim
+that needs what a model does not have (a periodic motion, a cycle) is "not testable", with
+the reason in its evidence, never an error.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ import numpy as np
 
 from .. import paper
 
-HOLDS, PARTLY, FAILS = "holds", "partly", "does not hold"
+HOLDS, PARTLY, FAILS, NOT_TESTABLE = "holds", "partly", "does not hold", "not testable"
 
 
 @dataclass(frozen=True)
@@ -36,6 +38,13 @@ class Claim:
 def _verdict(*conditions) -> str:
     """Holds when every condition does, partly when some do."""
     return HOLDS if all(conditions) else PARTLY if any(conditions) else FAILS
+
+
+def _not_testable(number, statement, paper, reason) -> Claim:
+    return Claim(number, statement, "-", paper, "-", NOT_TESTABLE, {"why not testable": reason})
+
+
+NO_PERIOD = "the training motion shows no period"
 
 
 def _r(x, nd=3):
@@ -124,16 +133,23 @@ def self_starting(walk, quickly=3) -> Claim:
 
 def period(models: dict, tolerance=0.1) -> Claim:
     """Claim 4. Holds when at the natural k every model's cycle period is within
-    ``tolerance`` (10%) of the data's period; partly when some are."""
+    ``tolerance`` (10%) of the data's period; partly when some are. Models whose motion has
+    no period (or whose chain has no cycle) are left out as not testable."""
+    statement = "with the natural k the cycle's period equals the training motion's period"
     rows, ok = {}, []
     for label, m in models.items():
+        if m.data_period_ is None or not m.cycle_:
+            rows[label] = f"not testable: {NO_PERIOD if m.data_period_ is None else 'the chain has no cycle'}"
+            continue
         twice = m.with_clusters(2 * m.n_clusters_)
         ok.append(abs(m.period_error()) <= tolerance)
         rows[label] = (f"data {m.data_period_.frames} fr; model at k={m.n_clusters_}: "
                        f"{m.cycle_period_frames_:.1f} fr ({m.period_error():+.1%}); at 2k={twice.n_clusters_}: "
                        f"{twice.cycle_period_frames_:.1f} fr ({twice.period_error():+.1%})")
+    if not ok:
+        return _not_testable(4, statement, "equal", "; ".join(f"{k}: {v}" for k, v in rows.items()))
     verdict = _verdict(*ok)
-    return Claim(4, "with the natural k the cycle's period equals the training motion's period",
+    return Claim(4, statement,
                  f"sum of 1/(1-p_ii) on the cycle vs autocorrelation period of b(t); within {tolerance:.0%}",
                  "equal", f"{sum(ok)}/{len(ok)} models within {tolerance:.0%}", verdict, rows)
 
@@ -154,6 +170,9 @@ def too_many_clusters(model, ks=None) -> Claim:
     1.5x the data period or more; partly when one of the two is seen."""
     from scipy.stats import spearmanr
 
+    statement = "too many clusters: unequal key-frame spacing (jerky); above 2x natural k, multiples of the period"
+    if model.data_period_ is None:
+        return _not_testable(5, statement, "jerky above the natural k; multiples of the period above 2x", NO_PERIOD)
     k0 = model.n_clusters_
     ks = list(ks or range(5, 3 * k0 + 1))
     fits = [model.with_clusters(k) for k in ks]
@@ -164,7 +183,7 @@ def too_many_clusters(model, ks=None) -> Claim:
     beyond = (np.array(ks) > paper.MULTIPLE_PERIOD_FACTOR * k0) & np.isfinite(ratio)
     multiple = bool(np.any(ratio[beyond] >= 1.5))
     verdict = _verdict(rho > 0, multiple)
-    return Claim(5, "too many clusters: unequal key-frame spacing (jerky); above 2x natural k, multiples of the period",
+    return Claim(5, statement,
                  f"k = {ks[0]}..{ks[-1]}: spacing CV of key frames, cycle period / data period",
                  "jerky above the natural k; multiples of the period above 2x",
                  f"spacing CV vs k: Spearman rho {rho:+.2f}; max period ratio above 2k: "
@@ -191,7 +210,12 @@ def walk_cycle(walk, paper_counts=(paper.WALK_CYCLE_STATES, paper.WALK_CLUSTERS)
 def projection_reduces_deformity(model) -> Claim:
     """Claim 7. Plays the cycle (key frames linearly interpolated at the model's timing) and
     measures bone-length error and distance to the nearest patch before and after projecting
-    each frame to the closest allowable shape. Holds when both fall; partly when one does."""
+    each frame to the closest allowable shape. Holds when both fall; partly when one does.
+    Not testable without a cycle to play back (or a periodic motion)."""
+    statement = "interpolated frames deviate from the model; projection into the constrained space reduces it"
+    if model.data_period_ is None or not model.cycle_:
+        return _not_testable(7, statement, "slight deformities, reduced by projection",
+                             NO_PERIOD if model.data_period_ is None else "the chain has no cycle")
     raw = model.synthesize(project=False)
     projected = model.csspdm_.closest_allowable(raw)[0]
     before, after = model.deformity(raw), model.deformity(projected)
@@ -199,7 +223,7 @@ def projection_reduces_deformity(model) -> Claim:
     train = float(model.bone_length_error(model.poses(model.reduced_)).mean())
     falls = [after[k] < before[k] for k in before]
     verdict = _verdict(*falls)
-    return Claim(7, "interpolated frames deviate from the model; projection into the constrained space reduces it",
+    return Claim(7, statement,
                  f"{len(raw)} interpolated frames of one cycle, before and after projection",
                  "slight deformities, reduced by projection",
                  f"bone-length error {before['bone_length_error']:.4f} -> {after['bone_length_error']:.4f}; "

@@ -81,7 +81,8 @@ class Motion:
 
     ``positions`` has shape ``(n_frames, n_points, 3)``; the points are the joints, plus
     the end sites when the file was read with ``include_end_sites=True``. ``names``,
-    ``parents`` and ``offsets`` describe those same points.
+    ``parents`` and ``offsets`` describe those same points. ``dropped_reference_pose`` says
+    whether the file's first motion line was a reference pose and left out (see :func:`read_bvh`).
     """
 
     skeleton: Skeleton
@@ -89,6 +90,7 @@ class Motion:
     frame_time: float
     source: str
     include_end_sites: bool = False
+    dropped_reference_pose: bool = False
     positions: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self):
@@ -309,16 +311,21 @@ def _header_value(path, lines, i, label):
     return text[len(label):].strip()
 
 
-def read_bvh(path, *, drop_reference_frame: bool = True, include_end_sites: bool = False) -> Motion:
+def read_bvh(path, *, drop_reference_pose="auto", include_end_sites: bool = False) -> Motion:
     """Read a BVH file and compute the world positions of its joints.
+
+    Accepted: any hierarchy of ROOT/JOINT/End Site blocks; any order and subset of the six
+    X/Y/Z position and rotation channels per joint; values separated by spaces or tabs; LF or
+    CRLF line ends; a UTF-8 byte-order mark; any positive frame time and any length unit.
 
     Parameters
     ----------
     path : str or Path
         The BVH file.
-    drop_reference_frame : bool, default True
-        Drop the first motion line. In Hahne's CMU conversion it is a T-pose reference
-        frame, not part of the movement. Set False for other BVH files.
+    drop_reference_pose : "auto", True or False, default "auto"
+        Whether to leave out the first motion line. ``"auto"`` drops it only when it is a
+        reference pose (:func:`is_reference_pose`) and the second line is not, as in Hahne's
+        CMU conversion, whose first line is a T-pose; True always drops it, False never.
     include_end_sites : bool, default False
         Also return the ``End Site`` points (toe tips, finger tips, head top) as extra
         points after forward kinematics.
@@ -330,10 +337,13 @@ def read_bvh(path, *, drop_reference_frame: bool = True, include_end_sites: bool
     ValueCountError, NonNumericValueError, NonFiniteValueError, FrameCountError.
     """
     path = Path(path)
+    if drop_reference_pose not in DROP_CHOICES or not isinstance(drop_reference_pose, (str, bool)):
+        raise ParameterError(f"drop_reference_pose must be 'auto', True or False; got {drop_reference_pose!r}")
     try:
-        text = path.read_text(encoding="ascii", errors="replace")
+        raw = path.read_bytes()
     except OSError as exc:
         raise EmptyFileError(path, None, f"cannot read the file: {exc.strerror}") from None
+    text = raw.removeprefix(b"\xef\xbb\xbf").decode("utf-8", errors="replace")
     if not text.strip():
         raise EmptyFileError(path, 1, "file is empty; expected a BVH file starting with 'HIERARCHY'")
     lines = text.splitlines()
@@ -386,12 +396,36 @@ def read_bvh(path, *, drop_reference_frame: bool = True, include_end_sites: bool
             path, motion_at + 2,
             f"'Frames: {n_declared}' but the file holds {len(body)} motion lines (is it truncated?)",
         )
-    if drop_reference_frame:
+    if drop_reference_pose == "auto":
+        drop = (len(values) >= 2 and is_reference_pose(skeleton, values[0])
+                and not is_reference_pose(skeleton, values[1]))
+    else:
+        drop = drop_reference_pose and len(values) >= 1
+    if drop:
         values = values[1:]
     if len(values) == 0:
         raise FrameCountError(path, motion_at + 2, "the file holds no motion frames")
     return Motion(skeleton=skeleton, values=values, frame_time=frame_time, source=str(path),
-                  include_end_sites=include_end_sites)
+                  include_end_sites=include_end_sites, dropped_reference_pose=bool(drop))
+
+
+#: Degrees within which a rotation counts as a whole number (or as zero) in a reference pose.
+REFERENCE_POSE_TOLERANCE = 1e-6
+DROP_CHOICES = ("auto", True, False)
+
+
+def is_reference_pose(skeleton: Skeleton, row) -> bool:
+    """Whether one motion line is a reference (rest, T-) pose rather than captured motion:
+    every rotation channel a whole number of degrees, and at least half of them zero (within
+    :data:`REFERENCE_POSE_TOLERANCE`). CMU's first line is one (86 of its 93 rotations are 0,
+    the other 7 are whole angles such as -21 or 8); a captured pose has fractional angles."""
+    kinds = [c for chans in skeleton.channels for c in chans]
+    rot = np.asarray(row, dtype=float)[[i for i, c in enumerate(kinds) if c.endswith("rotation")]]
+    if not len(rot):
+        return False
+    whole = np.abs(rot - np.round(rot)) <= REFERENCE_POSE_TOLERANCE
+    zero = np.abs(rot) <= REFERENCE_POSE_TOLERANCE
+    return bool(whole.all() and zero.mean() >= 0.5)
 
 
 def _is_number(text: str) -> bool:

@@ -184,9 +184,10 @@ class MotionModel:
         return self.training_.to_poses(self.pdm_.reconstruct(B))
 
     def sample_labels(self, n_frames: int, random_state: int = 0) -> np.ndarray:
-        """A label sequence sampled from the chain, starting on the cycle's first state."""
-        self._require_cycle()
-        return self.chain_.sample(n_frames, start=self.cycle_[0], random_state=random_state)
+        """A label sequence sampled from the chain, starting on the cycle's first state (or,
+        when the chain has no cycle, on its most occupied state)."""
+        start = self.cycle_[0] if self.cycle_ else int(np.argmax(self.chain_.occupancy_))
+        return self.chain_.sample(n_frames, start=start, random_state=random_state)
 
     def synthesize(self, n_frames: int | None = None, mode: str = "cycle", kind: str = "linear",
                    project: bool = True, random_state: int = 0) -> np.ndarray:
@@ -197,12 +198,16 @@ class MotionModel:
         sequence sampled from the chain, the visited patch means held for the sampled
         durations. ``kind``: straight lines between key frames (the paper's playback) or a
         cubic spline (see :func:`~paper_lib.method.playback.through_keys`). ``project``: move
-        each frame to its closest allowable shape (section 3.4)."""
-        self._require_cycle()
+        each frame to its closest allowable shape (section 3.4). The cycle mode needs a cycle
+        and a periodic motion; the sample mode works on any model."""
         if mode not in SYNTHESIS_MODES:
             raise ParameterError(f"mode must be one of {', '.join(SYNTHESIS_MODES)}; got {mode!r}")
         if kind not in KINDS:
             raise ParameterError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
+        if mode == "cycle":
+            self._require_cycle()
+        if n_frames is None and not np.isfinite(self.cycle_period_frames_):
+            raise ParameterError("n_frames is needed: the model has no cycle period to default to")
         n = int(round(self.cycle_period_frames_)) if n_frames is None else n_frames
         check_range("n_frames", n, 1, integer=True)
         times = np.arange(n)
@@ -215,7 +220,11 @@ class MotionModel:
 
     def _require_cycle(self):
         if not self.cycle_:
-            raise ParameterError("the model has no cycle (every path ends in a dead end): nothing to play back")
+            raise ParameterError("the cycle mode needs a cycle, and this model's chain has none (every path "
+                                 "ends in a dead end); use mode='sample'")
+        if self.data_period_ is None:
+            raise ParameterError("the cycle mode needs a cyclic motion, and the training motion shows no "
+                                 "period; use mode='sample'")
 
     # --- deformity ----------------------------------------------------------------------
 
@@ -230,16 +239,31 @@ class MotionModel:
             "distance_to_model": float(self.csspdm_.distance_to_model(B).mean()),
         }
 
+    def warnings(self) -> list[str]:
+        """One-line diagnostics of what this model cannot be trusted for, each naming what to try."""
+        out = []
+        if self.data_period_ is None:
+            out.append("the motion is not periodic (its reduced trajectory shows no period): the model "
+                       "period says nothing about the data; synthesize with mode 'sample'")
+        if not self.cycle_:
+            out.append("the chain has no cycle (every path ends in a dead end): no cycle period and no "
+                       "cycle playback; try a smaller k")
+        return out
+
     def summary(self) -> dict:
-        """The key numbers, as plain Python values (for JSON)."""
+        """The key numbers, as plain Python values: strict JSON (None, never NaN, with the reason
+        in ``warnings``)."""
+        period = float(self.cycle_period_frames_)
         return {
             "natural_k": int(self.cost_curve_.natural_k),
             "n_clusters": int(self.n_clusters_),
             "n_frames": int(self.training_.n_frames),
             "n_modes": int(self.pdm_.n_modes_),
             "cycle": [int(s) for s in self.cycle_],
-            "cycle_period_frames": round(float(self.cycle_period_frames_), 3),
+            "cycle_period_frames": round(period, 3) if np.isfinite(period) else None,
             "data_period_frames": None if self.data_period_ is None else int(self.data_period_.frames),
             "frame_time": float(self.frame_time_),
+            "dropped_reference_pose": [bool(m.dropped_reference_pose) for m in self.motions_],
+            "warnings": self.warnings(),
         }
 
