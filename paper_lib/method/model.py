@@ -117,7 +117,8 @@ class MotionModel:
             self.training_ = shape_matrix(motions, self.alignment)
             self.pdm_ = LinearPDM(self.variance_kept, self.bound).fit(self.training_.X)
             self.reduced_ = self.pdm_.project(self.training_.X)
-            k_max = min(self.k_max, self.training_.n_frames)
+            # No more clusters than distinct frames (an exactly repeating motion has fewer).
+            k_max = min(self.k_max, len(np.unique(self.reduced_, axis=0)))
             self.cost_curve_ = cost_curve(self.reduced_, k_max, self.n_init, self.random_state, self.rule,
                                           self.tol, self.progress, self.n_jobs)
             try:
