@@ -117,8 +117,10 @@ class MotionModel:
             self.training_ = shape_matrix(motions, self.alignment)
             self.pdm_ = LinearPDM(self.variance_kept, self.bound).fit(self.training_.X)
             self.reduced_ = self.pdm_.project(self.training_.X)
-            # No more clusters than distinct frames (an exactly repeating motion has fewer).
-            k_max = min(self.k_max, len(np.unique(self.reduced_, axis=0)))
+            # No more clusters than distinct frames (an exactly repeating motion has fewer),
+            # frames within 1e-9 of the data's extent counting as one.
+            scale = np.abs(self.reduced_).max() or 1.0
+            k_max = min(self.k_max, len(np.unique(np.round(self.reduced_ / scale, 9), axis=0)))
             self.cost_curve_ = cost_curve(self.reduced_, k_max, self.n_init, self.random_state, self.rule,
                                           self.tol, self.progress, self.n_jobs)
             try:
