@@ -20,6 +20,7 @@ dependencies:
       - pooch==1.9.0
       - tqdm==4.70.1
       - imageio==2.38.2
+      - imageio-ffmpeg==0.8.1
       - jupyterlab==4.6.7
       - ipywidgets==8.1.9
       - ipykernel==7.4.0
@@ -27,3 +28,4 @@ dependencies:
       - pytest==9.2.0
       - pytest-xdist==3.9.0
       - hypothesis==6.155.2
+      - bvh==0.3

@@ -12,6 +12,8 @@ import sys
 import time
 from pathlib import Path
 
+import numpy as np
+
 from ._atomic import atomic_path
 from .errors import PaperLibError
 
@@ -61,30 +63,47 @@ def _fit(args):
         print(f"warning: {warning}")
 
 
+OUTPUTS = {".bvh": "BVH on the training skeleton", ".gif": "animation", ".mp4": "H.264 video",
+           ".npz": "joint positions", ".csv": "joint positions"}
+VIDEO_FPS = {".gif": 20.0, ".mp4": 30.0}
+
+
 def _synthesize(args):
-    from .analysis.synthesis import save_positions
+    from .analysis.synthesis import save_bvh, save_positions
     from .present.render import render_animation
 
     out = Path(args.out)
-    if out.suffix.lower() not in (".gif", ".npz", ".csv"):
-        raise PaperLibError(f"--out {out}: expected a .gif, .npz or .csv file name")
+    kind = out.suffix.lower()
+    if kind not in OUTPUTS:
+        names = list(OUTPUTS)
+        raise PaperLibError(f"--out {out}: expected a {', '.join(names[:-1])} or {names[-1]} file name")
     if not out.parent.is_dir():
         raise PaperLibError(f"--out {out}: directory {out.parent} does not exist")
     if not args.seconds > 0:
         raise PaperLibError(f"--seconds must be positive, got {args.seconds}")
+    if args.video_fps is not None and not args.video_fps > 0:
+        raise PaperLibError(f"--video-fps must be positive, got {args.video_fps}")
     model = _model(args, progress=True)
     n = max(1, int(round(args.seconds / model.frame_time_)))
-    B = model.synthesize(n, mode=args.mode, random_state=args.seed, kind=args.curve)
+    B = model.synthesize(n, mode=args.mode, random_state=args.seed, kind=args.curve, variation=args.variation)
     print(f"model: {model.n_clusters_} clusters, cycle of {len(model.cycle_)}, period "
           f"{model.cycle_period_frames_:.1f} frames (data: "
           f"{model.data_period_.frames if model.data_period_ else 'none'}); {n} frames, mode {args.mode}",
           file=sys.stderr)
-    if out.suffix.lower() == ".gif":
-        step = max(1, int(round(1.0 / (args.gif_fps * model.frame_time_))))
-        render_animation(out, model.poses(B[::step]), model.body_, fps=1.0 / (step * model.frame_time_),
-                         progress=True)
+    poses = model.poses(B)
+    if kind in VIDEO_FPS:  # renders follow the body (on the spot): it stays large in the frame
+        step = max(1, int(round(1.0 / ((args.video_fps or VIDEO_FPS[kind]) * model.frame_time_))))
+        render_animation(out, poses[::step], model.body_, fps=1.0 / (step * model.frame_time_), progress=True)
+        print(out)
+        return
+    if not args.on_the_spot:
+        poses = model.travel(poses)
+        speed = float(np.linalg.norm(model.velocity_))
+        print(f"travelling at {speed:.2f} units/s (the training motion's steady speed)", file=sys.stderr)
+    if kind == ".bvh":
+        save_bvh(out, model, poses)
     else:
-        save_positions(out, model.poses(B), model.body_, model.frame_time_)
+        save_positions(out, poses, model.body_, model.frame_time_)
     print(out)
 
 
@@ -203,15 +222,21 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_fit)
 
-    p = sub.add_parser("synthesize", help="generate new motion from a fitted model (.gif, .npz or .csv)")
+    p = sub.add_parser("synthesize", help="generate new motion from a fitted model (.bvh, .mp4, .gif, .npz or .csv)")
     _model_options(p)
     p.add_argument("--seconds", type=float, default=10.0, help="length of the motion (default 10)")
-    p.add_argument("--out", required=True, help="output file: .gif animation, or .npz/.csv joint positions")
+    p.add_argument("--out", required=True, help="output file: .bvh on the training skeleton, .mp4 or .gif "
+                                                "animation, or .npz/.csv joint positions")
     p.add_argument("--mode", choices=["cycle", "sample"], default="cycle",
                    help="cycle: the highest-probability cycle; sample: a random walk of the chain (default cycle)")
+    p.add_argument("--variation", action="store_true",
+                   help="with --mode sample: draw each visited patch's shape from its own modes of variation")
     p.add_argument("--curve", choices=["linear", "cubic"], default="linear",
                    help="curve through the key frames: straight lines (the paper) or a cubic spline (default linear)")
-    p.add_argument("--gif-fps", type=float, default=20.0, help="frame rate of a .gif (default 20)")
+    p.add_argument("--on-the-spot", action="store_true",
+                   help=".bvh/.npz/.csv: keep the root where it is instead of moving at the training speed")
+    p.add_argument("--video-fps", "--gif-fps", dest="video_fps", type=float, default=None,
+                   help="frame rate of a .mp4 (default 30) or .gif (default 20)")
     p.set_defaults(run=_synthesize)
 
     p = sub.add_parser("figures", help="execute every notebook in place, writing figures/")

@@ -18,7 +18,7 @@ def test_synthesize_positions_and_gif(tmp_path):
     assert frames.shape[0] == 10 and not np.array_equal(frames[0], frames[5])
     assert [p.name for p in tmp_path.iterdir()] and not list(tmp_path.glob(".*"))  # no temp files left
     bad = run("synthesize", "16_35", "--out", str(tmp_path / "run.txt"))
-    assert bad.returncode == 2 and "expected a .gif, .npz or .csv" in bad.stderr
+    assert bad.returncode == 2 and "expected a .bvh, .gif, .mp4, .npz or .csv file name" in bad.stderr
 
 
 def test_fetch_verifies_registered_trials():
@@ -61,3 +61,33 @@ def test_json_is_strict_and_a_motion_without_a_cycle_says_so(tmp_path):
     assert cycle.returncode == 2 and "the cycle mode needs" in cycle.stderr and "sample" in cycle.stderr
     sample = run("synthesize", str(gesture), "--seconds", "1", "--mode", "sample", "--out", str(tmp_path / "s.npz"))
     assert sample.returncode == 0, sample.stderr
+
+
+def test_synthesize_bvh_travels_and_reads_back(tmp_path):
+    import numpy as np
+
+    import paper_lib as pl
+
+    out = tmp_path / "walk.bvh"
+    result = run("synthesize", "16_35", "--seconds", "2", "--out", str(out))
+    assert result.returncode == 0, result.stderr
+    assert "travelling at" in result.stderr
+    back = pl.read_bvh(out)
+    assert back.n_frames == 240 and back.names == pl.load_trial("16_35").names
+    assert np.ptp(back.positions[:, 0, 2]) > 50  # about 2 s at 49 units/s
+    spot = tmp_path / "spot.bvh"
+    assert run("synthesize", "16_35", "--seconds", "1", "--on-the-spot", "--out", str(spot)).returncode == 0
+    assert np.ptp(pl.read_bvh(spot).positions[:, 0, 2]) < 1e-6
+
+
+def test_synthesize_mp4_is_a_deterministic_h264_video(tmp_path):
+    import imageio.v3 as iio
+
+    paths = [tmp_path / "a.mp4", tmp_path / "b.mp4"]
+    for path in paths:
+        result = run("synthesize", "16_35", "--seconds", "0.5", "--video-fps", "20", "--out", str(path))
+        assert result.returncode == 0, result.stderr
+    assert paths[0].read_bytes() == paths[1].read_bytes()
+    frames = iio.imread(paths[0], plugin="FFMPEG", index=None)
+    assert frames.shape == (10, 360, 300, 3)
+    assert b"avc1" in paths[0].read_bytes()[:4096]

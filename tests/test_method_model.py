@@ -96,3 +96,29 @@ def test_bad_fit_arguments(run):
         pl.MotionModel(n_clusters=10_000).fit(run)
     with pytest.raises(ParameterError, match="one frame rate"):
         pl.MotionModel().fit([run, run.resample(60)])
+
+
+def test_variation_draws_from_each_patch_and_is_seeded(run_model):
+    a = run_model.synthesize(400, mode="sample", random_state=2, variation=True)
+    np.testing.assert_array_equal(a, run_model.synthesize(400, mode="sample", random_state=2, variation=True))
+    plain = run_model.synthesize(400, mode="sample", random_state=2)
+    assert not np.allclose(a, plain)
+    assert run_model.csspdm_.is_allowable(a).all()
+    # one draw per visit, joined by the curve: as smooth as the means, unlike a draw per frame
+    from paper_lib.method.playback import roughness
+
+    offsets = a - plain
+    flicker = plain + np.random.default_rng(0).permutation(offsets)
+    assert roughness(a, 1) < 3 * roughness(plain, 1) < roughness(flicker, 1)
+    with pytest.raises(ParameterError, match="variation needs mode='sample'"):
+        run_model.synthesize(10, variation=True)
+
+
+def test_travel_moves_the_root_at_the_steady_speed(run, run_model):
+    poses = run_model.travel(run_model.poses(run_model.synthesize(241)))
+    speed = np.linalg.norm(poses[-1, 0] - poses[0, 0]) / (240 * run_model.frame_time_)
+    steady = np.linalg.norm((run.positions[-1, 0] - run.positions[0, 0])[[0, 2]]) / ((run.n_frames - 1) * run.frame_time)
+    assert speed == pytest.approx(steady)  # the run is steady from its first frame
+    np.testing.assert_allclose(poses[0, 0, [0, 2]], run.positions[0, 0, [0, 2]])
+    with pytest.raises(ParameterError, match="travel needs alignment='root-horizontal'"):
+        pl.MotionModel(alignment="procrustes", n_clusters=5, k_max=5).fit(run).travel(poses)

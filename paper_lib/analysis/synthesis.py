@@ -4,10 +4,12 @@ similar to the original").
 
 The motion itself comes from :meth:`MotionModel.synthesize
 <paper_lib.method.model.MotionModel.synthesize>` (``mode="cycle"``: the highest-probability
-cycle at the model's timing; ``mode="sample"``: a random walk of the chain). This module
-measures what it makes (:func:`evaluate`, :func:`smoothness`) and writes joint positions to
-files (:func:`save_positions`). Poses are in the aligned frame (root-horizontal: on the spot,
-as on a treadmill).
+cycle at the model's timing; ``mode="sample"``: a random walk of the chain, optionally with
+each patch's own variation). This module measures what it makes (:func:`evaluate`,
+:func:`smoothness`, :func:`variation`) and writes it to files: joint positions
+(:func:`save_positions`) or BVH on the training skeleton (:func:`save_bvh`). Poses come in the
+aligned frame (root-horizontal: on the spot, as on a treadmill); :meth:`MotionModel.travel
+<paper_lib.method.model.MotionModel.travel>` moves them along the ground.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from .._atomic import atomic_path
+from ..data.bvh_writer import write_bvh
 from ..errors import ParameterError
 from ..method.periods import data_period, mean_return_time
 from ..method.playback import KINDS, roughness
@@ -75,6 +78,55 @@ def smoothness(model, n_cycles: int = 2, kinds=KINDS) -> dict:
 def training_smoothness(model) -> dict:
     """The same measures as :func:`smoothness` for the training frames in the model."""
     return {"roughness": roughness(model.reduced_, model.frame_time_), **model.deformity(model.reduced_)}
+
+
+def phase_spread(model, poses, labels) -> float:
+    """How much joint positions vary at one phase of the motion: for each cluster on the cycle
+    (a phase of the stride) holding two frames or more, the root-mean-square distance of its
+    frames' joints from their mean; averaged over those clusters, in length units."""
+    poses, labels = np.asarray(poses), np.asarray(labels)
+    spreads = []
+    for s in model.cycle_:
+        P = poses[labels == s]
+        if len(P) >= 2:
+            spreads.append(float(np.sqrt(((P - P.mean(axis=0)) ** 2).sum(axis=2).mean())))
+    return float(np.mean(spreads)) if spreads else float("nan")
+
+
+@dataclass(frozen=True)
+class VariationCheck:
+    """Phase spread and deformity of the training frames or of one synthesised motion."""
+
+    motion: str
+    spread: float
+    spread_of_height: float
+    bone_length_error: float
+    distance_to_model: float
+
+
+def variation(model, n_frames: int, random_state: int = 0) -> list[VariationCheck]:
+    """The training frames, the sampled chain replaying patch means, and the sampled chain
+    drawing from each patch's modes (:meth:`MotionModel.synthesize`, ``variation=True``):
+    how much joint positions vary at the same phase, and how far the poses are from rigid
+    bodies and from the model. Synthesised frames are given the phase of their nearest patch."""
+    height = float(np.ptp(model.template_.positions[..., 1]))
+    train = model.training_.to_poses(model.training_.X)
+    rows = [("training frames", train, model.labels_, model.reduced_)]
+    for label, vary in (("sampled, patch means", False), ("sampled, patch variation", True)):
+        B = model.synthesize(n_frames, mode="sample", random_state=random_state, variation=vary)
+        rows.append((label, model.poses(B), model.csspdm_.closest_allowable(B)[1], B))
+    out = []
+    for label, poses, labels, B in rows:
+        spread = phase_spread(model, poses, labels)
+        d = model.deformity(B)
+        out.append(VariationCheck(label, spread, spread / height, d["bone_length_error"], d["distance_to_model"]))
+    return out
+
+
+def save_bvh(path, model, poses):
+    """Write poses (n, J, 3) as BVH on the model's training skeleton (same joint names,
+    hierarchy, offsets and channel orders) at its frame time, through a temporary file."""
+    return write_bvh(path, model.template_, poses, model.frame_time_)
 
 
 def save_positions(path, positions, body, frame_time):

@@ -30,8 +30,19 @@ from .shapes import shape_matrix
 
 SYNTHESIS_MODES = ("cycle", "sample")
 # Fitted by steps 1-4 and shared, read-only, by every refit at another k (with_clusters).
-_STEPS_1_TO_4 = ("motions_", "frame_time_", "body_", "training_", "pdm_", "reduced_", "cost_curve_",
-                 "data_period_")
+_STEPS_1_TO_4 = ("motions_", "frame_time_", "body_", "template_", "velocity_", "training_", "pdm_", "reduced_",
+                 "cost_curve_", "data_period_")
+
+
+def _mean_velocity(motions) -> np.ndarray:
+    """The root's mean horizontal velocity (3,) in length units per second, y = 0, in steady
+    gait: its displacement from the gait onset to the last frame over the time taken, pooled
+    over the motions (a standing start would slow a synthesised steady walk down)."""
+    onsets = [min(gait_onset(m), m.n_frames - 2) for m in motions]
+    moved = sum(m.positions[-1, 0] - m.positions[s, 0] for m, s in zip(motions, onsets))
+    seconds = sum((m.n_frames - 1 - s) * m.frame_time for m, s in zip(motions, onsets))
+    v = moved / seconds if seconds > 0 else np.zeros(3)
+    return np.array([v[0], 0.0, v[2]])
 
 
 class MotionModel:
@@ -66,7 +77,9 @@ class MotionModel:
 
     Attributes (after fit)
     ----------------------
-    motions_, body_ (the first motion's skeleton), training_, pdm_, reduced_ (N, t),
+    motions_, body_ (the first motion's skeleton: names, parents, bone lengths), template_
+    (the first motion: skeleton and rest pose of BVH exports), velocity_ (the root's mean
+    horizontal velocity in steady gait, units per second), training_, pdm_, reduced_ (N, t),
     cost_curve_, n_clusters_, csspdm_, labels_ (N,), chain_, cycle_, cycle_period_frames_,
     data_period_ (None when the reduced trajectory shows no period), frame_time_.
     """
@@ -114,6 +127,8 @@ class MotionModel:
             self.motions_ = tuple(motions)
             self.frame_time_ = motions[0].frame_time
             self.body_ = motions[0].body
+            self.template_ = motions[0]
+            self.velocity_ = _mean_velocity(motions)
             self.training_ = shape_matrix(motions, self.alignment)
             self.pdm_ = LinearPDM(self.variance_kept, self.bound).fit(self.training_.X)
             self.reduced_ = self.pdm_.project(self.training_.X)
@@ -193,7 +208,7 @@ class MotionModel:
         return self.chain_.sample(n_frames, start=start, random_state=random_state)
 
     def synthesize(self, n_frames: int | None = None, mode: str = "cycle", kind: str = "linear",
-                   project: bool = True, random_state: int = 0) -> np.ndarray:
+                   project: bool = True, random_state: int = 0, variation: bool = False) -> np.ndarray:
         """New motion as reduced coordinates (n_frames, t); :meth:`poses` turns it into joints.
 
         ``mode="cycle"``: the highest-probability cycle, key frames held for their dwell times,
@@ -201,7 +216,13 @@ class MotionModel:
         sequence sampled from the chain, the visited patch means held for the sampled
         durations. ``kind``: straight lines between key frames (the paper's playback) or a
         cubic spline (see :func:`~paper_lib.method.playback.through_keys`). ``project``: move
-        each frame to its closest allowable shape (section 3.4). The cycle mode needs a cycle
+        each frame to its closest allowable shape (section 3.4).
+
+        ``variation`` (sample mode): each visit to a patch draws its key shape from the patch's
+        own modes, mean + sum_i z_i sqrt(lambda_i) phi_i with z_i ~ N(0, 1) clipped to the
+        +-bound box (the paper: the model "represents statistically how the models can deform
+        from this mean trajectory"). One draw per visit, joined by the same curve as the
+        means, so the variation changes smoothly and never flickers. The cycle mode needs a cycle
         and a periodic motion; the sample mode works on any model."""
         if mode not in SYNTHESIS_MODES:
             raise ParameterError(f"mode must be one of {', '.join(SYNTHESIS_MODES)}; got {mode!r}")
@@ -209,6 +230,8 @@ class MotionModel:
             raise ParameterError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
         if mode == "cycle":
             self._require_cycle()
+        if variation and mode != "sample":
+            raise ParameterError("variation needs mode='sample' (the cycle replays the patch means)")
         if n_frames is None and not np.isfinite(self.cycle_period_frames_):
             raise ParameterError("n_frames is needed: the model has no cycle period to default to")
         n = int(round(self.cycle_period_frames_)) if n_frames is None else n_frames
@@ -218,8 +241,33 @@ class MotionModel:
             B = through_keys(self.key_frames(), self.cycle_dwell_times(), times, closed=True, kind=kind)
         else:
             visited, frames = runs(self.sample_labels(n, random_state))
-            B = through_keys(self.csspdm_.means_[visited], frames, times, closed=False, kind=kind)
+            keys = self.csspdm_.means_[visited]
+            if variation:
+                keys = keys + self._patch_variation(visited, random_state)
+            B = through_keys(keys, frames, times, closed=False, kind=kind)
         return self.csspdm_.closest_allowable(B)[0] if project else B
+
+    def _patch_variation(self, visited, random_state) -> np.ndarray:
+        """One draw from each visited patch's modes: (len(visited), t) offsets from the means."""
+        rng = np.random.default_rng([random_state, 1])  # a stream of its own, apart from the labels'
+        out = np.zeros((len(visited), self.pdm_.n_modes_))
+        for i, s in enumerate(visited):
+            patch = self.csspdm_.patches_[s]
+            z = np.clip(rng.standard_normal(len(patch.eigenvalues)), -self.bound, self.bound)
+            out[i] = (z * np.sqrt(patch.eigenvalues)) @ patch.modes
+        return out
+
+    def travel(self, poses, start=None) -> np.ndarray:
+        """Poses (n, J, 3) of the aligned frame moved forward at the training motion's mean
+        horizontal velocity, from ``start`` (x, z; default: where the first training motion's
+        root starts): the synthesised walk walks. Needs ``alignment="root-horizontal"``, whose
+        poses keep their height and facing and lose only the horizontal travel."""
+        if self.alignment != "root-horizontal":
+            raise ParameterError(f"travel needs alignment='root-horizontal'; this model uses {self.alignment!r}")
+        poses = np.array(poses, dtype=float)
+        x0, z0 = self.template_.positions[0, 0, [0, 2]] if start is None else start
+        shift = np.arange(len(poses))[:, None] * self.frame_time_ * self.velocity_ + [x0, 0.0, z0]
+        return poses + shift[:, None, :]
 
     def _require_cycle(self):
         if not self.cycle_:

@@ -239,6 +239,11 @@ def fig_side_by_side(rows, body, title=""):
     return _strip_figure([(f"{title}{label}", render_strip(P, body), [""] * len(P)) for label, P in rows])
 
 
+def fig_travelling(poses, body, title=""):
+    """Poses (n, J, 3) where they are along the ground: a synthesised walk that walks."""
+    return _strip_figure([(title, render_strip(poses, body, travel=True, width_per_slot=110), [""] * 1)])
+
+
 def fig_period_error_vs_k(sweeps: dict, paper_k: dict):
     """Period error and cycle length against k (outcomes from ``sensitivity.sweep_k``)."""
     fig, (a, b) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)

@@ -88,20 +88,28 @@ def _root_centred(poses):
 
 
 def render_strip(poses, body, *, slots=None, alpha=None, spacing=16.0, height=360,
-                 width_per_slot=150, bone_radius=0.4, joint_radius=0.6) -> np.ndarray:
+                 width_per_slot=150, bone_radius=0.4, joint_radius=0.6, travel=False) -> np.ndarray:
     """Render poses (n, J, 3) of a :class:`~paper_lib.data.bvh.Body` side by side along +Z,
     each centred on its root: an RGB image.
 
     ``slots`` (one integer per pose, default 0..n-1) puts several poses in one place, and
     ``alpha`` (one opacity per pose) ghosts some of them: e.g. a patch mean with its
-    +-3 sqrt(lambda_1) extremes behind it.
+    +-3 sqrt(lambda_1) extremes behind it. With ``travel`` the poses stay where they are
+    along the ground (relative to the first one's root), as a walk that walks: the strip is
+    as wide as the distance covered, ``spacing`` units per ``width_per_slot`` pixels.
     """
     pv = _pyvista()
-    slots = np.arange(len(poses)) if slots is None else np.asarray(slots, dtype=int)
     alpha = np.ones(len(poses)) if alpha is None else np.asarray(alpha, dtype=float)
-    placed = _root_centred(poses)
-    placed[..., 2] += slots[:, None] * spacing
-    plotter = _scene(pv, int(slots.max()) + 1, placed[..., 1].min() - joint_radius, placed[..., 1].max() + 2,
+    if travel:
+        placed = np.array(poses, dtype=float)
+        placed[..., [0, 2]] -= placed[:1, :1, [0, 2]]
+        n_slots = int(np.ceil(placed[:, 0, 2].max() / spacing)) + 1
+    else:
+        slots = np.arange(len(poses)) if slots is None else np.asarray(slots, dtype=int)
+        placed = _root_centred(poses)
+        placed[..., 2] += slots[:, None] * spacing
+        n_slots = int(slots.max()) + 1
+    plotter = _scene(pv, n_slots, placed[..., 1].min() - joint_radius, placed[..., 1].max() + 2,
                      spacing, height, width_per_slot)
     for i in np.argsort(-alpha, kind="stable"):  # opaque bodies first, ghosts over them
         _add_body(plotter, *_body(pv, placed[i], body, bone_radius, joint_radius), float(alpha[i]))
@@ -110,21 +118,26 @@ def render_strip(poses, body, *, slots=None, alpha=None, spacing=16.0, height=36
     return image
 
 
+ANIMATIONS = (".gif", ".mp4")
+
+
 def render_animation(path, sequences, body, fps: float, *, height=360, width_per_body=300,
                      spacing=16.0, bone_radius=0.4, joint_radius=0.6, progress=False):
-    """Write an animated GIF of one or more pose sequences (each (n, J, 3), root-centred),
-    played side by side with the strip's camera: e.g. the original beside the synthesis.
+    """Write an animated GIF, or an H.264 MP4 (imageio's ffmpeg plugin), of one or more pose
+    sequences played side by side with the strip's camera: e.g. the original beside the
+    synthesis. Each body is shown on the spot (root-centred, the camera following it), which
+    keeps it large in the frame; a strip with ``travel`` shows the ground covered.
 
     One plotter (ground, camera, lights) is reused; each frame's bodies replace the last.
-    The file is written to a temporary name, then renamed.
+    The file is written to a temporary name, then renamed; the same poses give the same bytes.
     """
     import imageio.v3 as iio
     from tqdm import tqdm
 
     pv = _pyvista()
     path = Path(path)
-    if path.suffix.lower() != ".gif":
-        raise ParameterError(f"{path}: animations are written as .gif")
+    if path.suffix.lower() not in ANIMATIONS:
+        raise ParameterError(f"{path}: animations are written as {' or '.join(ANIMATIONS)}")
     sequences = [_root_centred(s) for s in (sequences if isinstance(sequences, (list, tuple)) else [sequences])]
     n = min(len(s) for s in sequences)
     low = min(s[..., 1].min() for s in sequences)
@@ -142,7 +155,11 @@ def render_animation(path, sequences, body, fps: float, *, height=360, width_per
         frames.append(plotter.screenshot(return_img=True))
     plotter.close()
     with atomic_path(path) as tmp:
-        iio.imwrite(tmp, np.stack(frames), extension=".gif", duration=1000.0 / fps, loop=0)
+        if path.suffix.lower() == ".gif":
+            iio.imwrite(tmp, np.stack(frames), extension=".gif", duration=1000.0 / fps, loop=0)
+        else:  # one encoder thread and no metadata: the same bytes every time
+            iio.imwrite(tmp, np.stack(frames), plugin="FFMPEG", fps=fps, codec="libx264", pixelformat="yuv420p",
+                        macro_block_size=2, ffmpeg_params=["-threads", "1", "-fflags", "+bitexact", "-map_metadata", "-1"])
     check(path)
     return path
 
