@@ -29,3 +29,4 @@ dependencies:
       - pytest-xdist==3.9.0
       - hypothesis==6.155.2
       - bvh==0.3
+      - playwright==1.65.2

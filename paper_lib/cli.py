@@ -144,9 +144,22 @@ def execute_notebook(path: Path, timeout: int, kernel_dir: str) -> float:
                        coalesce_streams=True, resources={"metadata": {"path": str(path.parent)}}).execute()
     except CellExecutionError as exc:
         raise PaperLibError(f"{path}: a cell failed ({exc.ename}: {exc.evalue}); the notebook was not rewritten") from None
+    _drop_widget_state(nb)
     with atomic_path(path) as tmp:
         nbformat.write(nb, tmp)
     return time.perf_counter() - start
+
+
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+
+
+def _drop_widget_state(nb):
+    """Widgets get new random ids on every run: keep their text form only, so that the
+    committed notebook is the same file each time (a live kernel draws them again)."""
+    nb.metadata.pop("widgets", None)
+    for cell in nb.cells:
+        for output in cell.get("outputs", []):
+            output.get("data", {}).pop(WIDGET_VIEW, None)
 
 
 def _figures(args):

@@ -30,7 +30,8 @@ def _published():
 
 def test_every_figure_is_committed_and_nothing_stale():
     committed = {p.name for p in FIGURES.iterdir() if p.suffix in (".png", ".svg", ".gif")}
-    assert _published() == committed
+    # screenshot_*.png come from the browser test's code path (tests/browser.py), not a notebook
+    assert _published() == {name for name in committed if not name.startswith("screenshot_")}
 
 
 def test_committed_vector_figures_are_valid_svg():

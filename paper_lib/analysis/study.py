@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+import numpy as np
+
 from ..data import load_trial
 from ..method import MotionModel
 
@@ -47,6 +49,17 @@ def describe(name: str) -> str:
     lines.append(f"{LABELS[name]}: data period {mod.data_period_.frames} frames "
                  f"({mod.data_period_.seconds(mod.frame_time_):.3f} s)")
     return "\n".join(lines)
+
+
+def startup_and_stride(name: str, n_startup: int = 4, n_stride: int = 6):
+    """Frames of the first trial that show its standing start, its start-up and one whole
+    stride: ``n_startup`` evenly from the first frame to the gait onset, then ``n_stride``
+    evenly over one data period from the onset."""
+    m = model(name)
+    onset, period = m.gait_onset(), m.data_period_.frames
+    startup = np.linspace(0, onset, n_startup, endpoint=False)
+    stride = onset + np.arange(n_stride) * period / n_stride
+    return np.round(np.r_[startup, stride]).astype(int)
 
 
 def steady_poses(name: str, n_frames: int, start=None):

@@ -18,7 +18,7 @@ from matplotlib.patches import Polygon  # noqa: E402
 
 from .._atomic import atomic_path  # noqa: E402
 from .reference import check, figures_dir  # noqa: E402
-from .render import render_strip, render_trajectory  # noqa: E402
+from .render import SIDE_COLOURS, render_strip, render_trajectory, side_of  # noqa: E402
 
 FORMATS = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
 
@@ -61,11 +61,29 @@ def _strip_figure(rows):
     return fig
 
 
+def stick_figures(ax, poses, body, labels=(), spacing=None):
+    """Poses (n, J, 3) as 2D stick figures seen from the subject's left (forward to the right,
+    up), side by side: a fast drawing for notebooks that redraw often."""
+    poses = np.asarray(poses, dtype=float)
+    placed = poses - poses[:, :1] * np.array([1.0, 0.0, 1.0])
+    width = np.ptp(placed[..., 2]) if len(placed) else 1.0
+    spacing = spacing or 1.3 * max(width, 0.35 * np.ptp(placed[..., 1]))
+    for i, pose in enumerate(placed):
+        for j, p in enumerate(body.parents):
+            if p >= 0:
+                ax.plot(pose[[p, j], 2] + i * spacing, pose[[p, j], 1], color=SIDE_COLOURS[side_of(body.names[j])], lw=1.6)
+        if i < len(labels):
+            ax.text(i * spacing, placed[..., 1].min() - 0.08 * np.ptp(placed[..., 1]), labels[i], ha="center",
+                    va="top", fontsize=7)
+    ax.set_aspect("equal")
+    ax.set_axis_off()
+
+
 # --- Figures 2, 3: the training motions ---------------------------------------------------
 
-def fig_training_strip(motion, n_poses=8, title=""):
-    """Figures 2 and 3: poses sampled evenly through a trial."""
-    idx = np.linspace(0, motion.n_frames - 1, n_poses).round().astype(int)
+def fig_training_strip(motion, n_poses=8, title="", frames=None):
+    """Figures 2 and 3: poses sampled evenly through a trial, or at the given ``frames``."""
+    idx = np.linspace(0, motion.n_frames - 1, n_poses).round().astype(int) if frames is None else np.asarray(frames)
     image = render_strip(motion.positions[idx], motion.body)
     return _strip_figure([(title, image, [f"{i * motion.frame_time:.2f} s" for i in idx])])
 

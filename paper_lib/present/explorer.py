@@ -1,0 +1,159 @@
+"""An explorer for teaching: change the trial, the variance kept, the alignment, the natural-k
+rule's tolerance and k, and watch the cost curve, the patches, the transition matrix, the key
+frames and the periods follow (notebook 13).
+
+Steps 1-4 (shape vectors, linear PDM, cost curve) are fitted once per trial, variance kept and
+alignment and cached; the tolerance only re-reads the cost curve; a change of k refits steps 5-7
+alone (:meth:`MotionModel.with_clusters <paper_lib.method.model.MotionModel.with_clusters>`), so
+the panels redraw in well under a second. :meth:`Explorer.figure` and :meth:`Explorer.summary`
+draw without widgets (for nbval and the committed outputs); :meth:`Explorer.widget` adds the
+ipywidgets controls when run live.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.patches import Polygon
+
+from ..data import load_trial, registry
+from ..errors import ParameterError
+from ..method import MotionModel
+from ..method.clustering import natural_k
+from ..method.shapes import ALIGNMENTS
+from .figures import stick_figures
+
+VARIANCES = (0.8, 0.9, 0.95, 0.99)
+TOLERANCES = (0.02, 0.01, 0.005, 0.002, 0.001)
+SUMMARY_CLASS = "paper-lib-explorer-summary"  # the browser test reads this text
+
+
+@lru_cache(maxsize=32)
+def _base(trial: str, variance_kept: float, alignment: str) -> MotionModel:
+    return MotionModel(variance_kept=variance_kept, alignment=alignment).fit(load_trial(trial))
+
+
+@lru_cache(maxsize=256)
+def _at_k(trial: str, variance_kept: float, alignment: str, k: int) -> MotionModel:
+    return _base(trial, variance_kept, alignment).with_clusters(k)
+
+
+class Explorer:
+    """The model of one registered trial under the settings a student changes.
+
+    Parameters: ``trial`` (a registered trial id), ``variance_kept``, ``alignment``, ``tol`` (the
+    natural-k rule's tolerance) and ``k`` (None: the natural k at that tolerance).
+    """
+
+    def __init__(self, trial="16_32", variance_kept=0.95, alignment="root-horizontal", tol=0.01, k=None):
+        self.trial = trial
+        self.variance_kept = variance_kept
+        self.alignment = alignment
+        self.tol = tol
+        self.k = k
+
+    def _check(self):
+        if self.trial not in registry():
+            raise ParameterError(f"trial must be one of {', '.join(sorted(registry()))}; got {self.trial!r}")
+        if self.alignment not in ALIGNMENTS:
+            raise ParameterError(f"alignment must be one of {', '.join(ALIGNMENTS)}; got {self.alignment!r}")
+
+    @property
+    def base(self) -> MotionModel:
+        self._check()
+        return _base(self.trial, float(self.variance_kept), self.alignment)
+
+    @property
+    def natural_k(self) -> int:
+        c = self.base.cost_curve_
+        return natural_k(c.ks, c.costs, c.rule, self.tol)
+
+    @property
+    def model(self) -> MotionModel:
+        k = self.natural_k if self.k is None else int(self.k)
+        return _at_k(self.trial, float(self.variance_kept), self.alignment, k)
+
+    def summary(self) -> str:
+        """One line: k, the cycle and the model's period against the data's."""
+        m = self.model
+        data = m.data_period_.frames if m.data_period_ is not None else None
+        period = (f"model period {m.cycle_period_frames_:.1f} frames against the data's {data} "
+                  f"({m.period_error():+.1%})" if data and m.cycle_ else "no period to compare")
+        return (f"{self.trial}: {m.pdm_.n_modes_} modes, natural k {self.natural_k} (tol {self.tol:g}), "
+                f"k = {m.n_clusters_}: cycle of {len(m.cycle_)} clusters {list(m.cycle_)}; {period}")
+
+    def figure(self):
+        """Cost curve (k marked), patches over the reduced data, the transition matrix ordered
+        along the cycle, and the key frames as stick figures."""
+        m, base = self.model, self.base
+        fig = plt.figure(figsize=(11, 7.2))
+        grid = fig.add_gridspec(2, 3, height_ratios=(1, 0.8))
+        ax = fig.add_subplot(grid[0, 0])
+        c = base.cost_curve_
+        ax.plot(c.ks, c.costs / c.costs[0], "k.-", ms=3)
+        ax.axvline(self.natural_k, color="C3", lw=1, label=f"natural k = {self.natural_k}")
+        ax.axvline(m.n_clusters_, color="C0", lw=1.5, ls="--", label=f"k = {m.n_clusters_}")
+        ax.set(yscale="log", xlabel="k", ylabel="cost(k) / cost(1)", title="cost curve")
+        ax.legend(fontsize=8)
+        ax = fig.add_subplot(grid[0, 1])
+        B = m.reduced_
+        ax.plot(B[:, 0], B[:, 1], ".", ms=2, color="0.6")
+        for s, patch in enumerate(m.csspdm_.patches_):
+            if len(patch.bounds):
+                ax.add_patch(Polygon(patch.corners(), closed=True, fill=False, lw=0.8, color=f"C{s % 10}"))
+        keys = m.key_frames()
+        if len(keys):
+            loop = np.vstack([keys, keys[:1]])
+            ax.plot(loop[:, 0], loop[:, 1], "r-", lw=1.5)
+        ax.set(xlabel="b1", ylabel="b2", title="patches (±3√λ) and the cycle (red)")
+        ax.set_aspect("equal", "datalim")
+        ax = fig.add_subplot(grid[0, 2])
+        order = m.chain_.cycle_order(m.cycle_)
+        ax.imshow(m.chain_.transitions_[np.ix_(order, order)], cmap="gray_r", vmin=0, vmax=1)
+        ax.set(title="p_ij, ordered along the cycle", xlabel="C_j at t", ylabel="C_i at t-1")
+        ax = fig.add_subplot(grid[1, :])
+        if len(keys):
+            stick_figures(ax, m.poses(keys), m.body_, labels=[f"C{s}: {d:.0f} fr"
+                                                              for s, d in zip(m.cycle_, m.cycle_dwell_times())])
+        ax.set_title("key frames: cluster means round the cycle, frames per visit")
+        fig.tight_layout()
+        return fig
+
+    def widget(self):
+        """ipywidgets controls and the panels, redrawn on every change (needs a live kernel)."""
+        import ipywidgets as w
+        from IPython.display import display
+
+        controls = {
+            "trial": w.Dropdown(options=sorted(registry()), value=self.trial, description="trial"),
+            "variance_kept": w.SelectionSlider(options=VARIANCES, value=self.variance_kept, description="variance"),
+            "alignment": w.Dropdown(options=ALIGNMENTS, value=self.alignment, description="alignment"),
+            "tol": w.SelectionSlider(options=TOLERANCES, value=self.tol, description="tolerance"),
+            "k": w.IntSlider(value=self.model.n_clusters_, min=2, max=40, description="k", continuous_update=False),
+        }
+        natural = w.Button(description="k = natural k")
+        summary = w.HTML(self.summary())
+        summary.add_class(SUMMARY_CLASS)
+        out = w.Output()
+
+        def redraw(*_):
+            for name, control in controls.items():
+                setattr(self, name, control.value)
+            summary.value = self.summary()
+            with out:
+                out.clear_output(wait=True)
+                display(self.figure())
+                plt.close("all")
+
+        def to_natural(_):
+            self.k = None
+            controls["k"].value = self.natural_k
+
+        for control in controls.values():
+            control.observe(redraw, names="value")
+        natural.on_click(to_natural)
+        redraw()
+        return w.VBox([w.HBox([controls["trial"], controls["alignment"], controls["variance_kept"]]),
+                       w.HBox([controls["tol"], controls["k"], natural]), summary, out])
