@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from . import paper
 from ._atomic import atomic_path
 from .errors import PaperLibError
 
@@ -39,8 +40,37 @@ def _model(args, progress):
     from .method import MotionModel
 
     return MotionModel(alignment=args.alignment, variance_kept=args.variance_kept, n_clusters=args.k,
-                       k_max=args.k_max, random_state=args.seed, fps=args.fps,
+                       k_max=args.k_max, random_state=args.seed, fps=args.fps, order=args.order,
                        progress=progress).fit(resolve_motions(args.motions))
+
+
+def kind_of(items) -> str:
+    """"run" when every registered trial among ``items`` is described as a run, else "walk"
+    (also for BVH paths, which carry no description)."""
+    from .data import registry
+
+    trials = registry()
+    described = [trials[x].description for x in items if x in trials]
+    return "run" if described and all("run" in d for d in described) else "walk"
+
+
+def _claims(args):
+    from .analysis.claims import at_both_k
+
+    model = _model(args, progress=not args.json)
+    kind = args.kind or kind_of(args.motions)
+    result = {"motions": list(args.motions), "kind": kind, "natural_k": int(model.cost_curve_.natural_k),
+              "paper_k": int(paper.NATURAL_K[kind]),
+              "order": int(model.order), "claims": at_both_k(model, kind), "warnings": model.warnings()}
+    if args.json:
+        print(strict_json(result))
+        return
+    print(f"{', '.join(args.motions)} as a {kind}: natural k {result['natural_k']}, the paper's k {result['paper_k']}")
+    for c in result["claims"]:
+        v = c["verdicts"]
+        print(f"claim {c['number']}: paper's k: {v['paper_k']:<14} natural k: {v['natural_k']:<14} {c['statement']}")
+    for warning in result["warnings"]:
+        print(f"warning: {warning}")
 
 
 def strict_json(obj) -> str:
@@ -218,6 +248,8 @@ def _model_options(p):
     p.add_argument("--k-max", type=int, default=40, help="largest k of the cost curve (default 40)")
     p.add_argument("--fps", type=float, default=None, help="resample to this frame rate first")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
+    p.add_argument("--order", type=int, choices=[1, 2], default=1,
+                   help="order of the chain whose cycle is the model's: 1, the paper's (default), or 2")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -234,6 +266,14 @@ def build_parser() -> argparse.ArgumentParser:
     _model_options(p)
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_fit)
+
+    p = sub.add_parser("claims", help="judge the paper's claims 1-7 on one model of the motions, at the "
+                                      "paper's k and at the natural k")
+    _model_options(p)
+    p.add_argument("--kind", choices=["run", "walk"], default=None,
+                   help="whose paper k applies (default: from the trials' descriptions, else walk)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.set_defaults(run=_claims)
 
     p = sub.add_parser("synthesize", help="generate new motion from a fitted model (.bvh, .mp4, .gif, .npz or .csv)")
     _model_options(p)

@@ -66,3 +66,27 @@ def test_plain_fit_says_when_a_reference_pose_was_left_out():
     out = run("fit", "16_35")
     assert "16_35: the first motion line is a reference pose and was left out" in out.stdout
     assert strict_json(run("fit", "16_35", "--json").stdout)["dropped_reference_pose"] == [True]
+
+
+ALLOWED = {"holds", "partly", "does not hold", "unstable", "not testable"}
+
+
+def test_claims_json_at_both_k():
+    out = run("claims", "16_35", "--json")
+    assert out.returncode == 0, out.stderr
+    result = strict_json(out.stdout)
+    assert result["kind"] == "run" and result["paper_k"] == 25 and result["natural_k"] == 9
+    assert [c["number"] for c in result["claims"]] == list(range(1, 8))
+    for claim in result["claims"]:
+        assert set(claim["verdicts"]) == {"paper_k", "natural_k"} <= set(claim["figures"])
+        assert set(claim["verdicts"].values()) <= ALLOWED
+    assert result["claims"][5]["verdicts"]["natural_k"] == "not testable"  # claim 6 is the walk's
+    assert run("claims", "16_35", "--kind", "walk", "--json").returncode == 0
+
+
+def test_order_2_follows_the_walk_round_its_figure_eight():
+    first, second = (strict_json(run("fit", "16_32", "--json", "--order", o).stdout) for o in ("1", "2"))
+    assert first["order"] == 1 and abs(first["period_error"]) > 0.2
+    assert any("try order 2" in w for w in first["warnings"])
+    assert second["order"] == 2 and abs(second["period_error"]) < 0.05 and second["warnings"] == []
+    assert len(second["cycle"]) > len(set(second["cycle"]))  # the crossing cluster is passed twice

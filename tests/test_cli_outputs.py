@@ -91,3 +91,17 @@ def test_synthesize_mp4_is_a_deterministic_h264_video(tmp_path):
     frames = iio.imread(paths[0], plugin="FFMPEG", index=None)
     assert frames.shape == (10, 360, 300, 3)
     assert b"avc1" in paths[0].read_bytes()[:4096]
+
+
+def test_claims_on_a_motion_without_a_cycle_are_not_testable_not_a_crash(tmp_path):
+    import bvh_fixtures as fx
+
+    gesture = tmp_path / "raise.bvh"
+    fx.write(gesture, fx.Layout(fps=30), 60, gesture=True)
+    out = run("claims", str(gesture), "--json")
+    assert out.returncode == 0, out.stderr
+    result = strict_json(out.stdout)
+    assert result["kind"] == "walk"  # a path has no description: the walk's k
+    by_number = {c["number"]: c for c in result["claims"]}
+    for n in (4, 5, 7):
+        assert set(by_number[n]["verdicts"].values()) == {"not testable"}

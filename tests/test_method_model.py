@@ -122,3 +122,14 @@ def test_travel_moves_the_root_at_the_steady_speed(run, run_model):
     np.testing.assert_allclose(poses[0, 0, [0, 2]], run.positions[0, 0, [0, 2]])
     with pytest.raises(ParameterError, match="travel needs alignment='root-horizontal'"):
         pl.MotionModel(alignment="procrustes", n_clusters=5, k_max=5).fit(run).travel(poses)
+
+
+def test_order_2_model_uses_the_second_order_cycle_and_its_timing(run, run_model):
+    two = pl.MotionModel(order=2).fit(run)
+    assert two.chain2_.cycle_period(two.cycle_) == pytest.approx(two.cycle_period_frames_)
+    assert two.cycle_dwell_times().sum() == pytest.approx(two.cycle_period_frames_)
+    np.testing.assert_array_equal(two.chain_.transitions_, run_model.chain_.transitions_)  # Figure 9's chain
+    assert two.synthesize().shape[0] == round(two.cycle_period_frames_)
+    assert two.with_clusters(12).order == 2
+    with pytest.raises(ParameterError, match="order must be 1 or 2"):
+        pl.MotionModel(order=3).fit(run)

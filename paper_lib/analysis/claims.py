@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import paper
+from ..errors import PaperLibError, ParameterError
 
 HOLDS, PARTLY, FAILS, NOT_TESTABLE = "holds", "partly", "does not hold", "not testable"
 
@@ -107,7 +108,8 @@ def startup_states(walk, majority=0.5, onset=None) -> tuple[int, ...]:
 
 def self_starting(walk, quickly=3) -> Claim:
     """Claim 3. Holds when every start reaches a cycle (none a dead end) and every
-    start-up state reaches the dominant cycle within ``quickly`` (3) transitions."""
+    start-up state (if the motion has any) reaches the dominant cycle within ``quickly`` (3)
+    transitions."""
     paths = walk.chain_.paths()
     reach_cycle = sum(bool(p.cycle) for p in paths)
     on_dominant = sum(set(p.cycle) == set(walk.cycle_) for p in paths)
@@ -118,7 +120,8 @@ def self_starting(walk, quickly=3) -> Claim:
     dwell = walk.chain_.dwell_times()
     frames = [float(dwell[list(p.transient)].sum()) for p in from_start.values()]
     elsewhere = [s for s, p in from_start.items() if set(p.cycle) != set(walk.cycle_)]
-    fast = bool(starts) and not elsewhere and max(steps.values()) <= quickly
+    # A motion already in its gait at the first frame (a run) has no start-up to be quick from.
+    fast = not starts or (not elsewhere and max(steps.values()) <= quickly)
     verdict = HOLDS if reach_cycle == len(paths) and fast else PARTLY if reach_cycle == len(paths) else FAILS
     return Claim(3, "from any start the argmax (j != i) path reaches a cycle; from the walk's start-up quickly",
                  f"paths from every occupied state; start-up = off-cycle clusters mostly before gait onset "
@@ -230,3 +233,73 @@ def projection_reduces_deformity(model) -> Claim:
                  f"distance to model {before['distance_to_model']:.3f} -> {after['distance_to_model']:.3f}",
                  verdict, {"bone-length error of the key frames": f"{keys:.4f}",
                            "bone-length error of the training frames in the PDM": f"{train:.4f}"})
+
+
+# --- every claim on one model, at the paper's k and at the natural k (the `claims` command) ----
+
+KINDS = ("run", "walk")
+
+
+def diagonal_dominance_of(model) -> Claim:
+    """Claim 2 on one model (the walk-against-run half needs both). Holds when every occupied
+    state that is left has p_ii > 1/2; partly when their mean does."""
+    d, mean = _self_stats(model)
+    verdict = HOLDS if d.min() > 0.5 else PARTLY if mean > 0.5 else FAILS
+    return Claim(2, "the transition matrix is diagonal-dominant", "p_ii over occupied states that are left",
+                 "strong diagonal", f"mean p_ii {mean:.3f}, min {d.min():.3f} (k={model.n_clusters_})", verdict,
+                 {"dead ends (left out)": list(model.chain_.dead_ends_)})
+
+
+def natural_k_of(model, kind: str, tolerance=0.2) -> Claim:
+    """Claim 1 on one model: its natural k within ``tolerance`` (20%) of the paper's for its kind."""
+    k, p = model.cost_curve_.natural_k, paper.NATURAL_K[kind]
+    verdict = HOLDS if abs(k - p) <= tolerance * p else FAILS
+    return Claim(1, f"natural number of clusters of the {kind}: {p}", f"rule '{model.cost_curve_.rule}', "
+                 f"tol {model.cost_curve_.tol:.0%} of cost(1); within {tolerance:.0%}", str(p), str(k), verdict, {})
+
+
+def _guarded(number, statement, fn) -> Claim:
+    """A claim, or "not testable" with the reason when the model lacks what it needs."""
+    try:
+        return fn()
+    except PaperLibError as exc:
+        return _not_testable(number, statement, "-", str(exc))
+
+
+def at_both_k(model, kind: str) -> list[dict]:
+    """Claims 1-7 on one fitted model of a run or a walk, each judged at the paper's k for that
+    kind and at the model's natural k: one dict per claim with ``number``, ``statement``,
+    ``verdicts`` and ``figures`` (the key numbers) keyed "paper_k" and "natural_k"."""
+    if kind not in KINDS:
+        raise ParameterError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
+    natural, paper_k = model.cost_curve_.natural_k, paper.NATURAL_K[kind]
+    n_frames = model.training_.n_frames
+
+    def refit(k):
+        if k > n_frames:
+            raise ParameterError(f"k = {k} is more than the {n_frames} frames")
+        return model if k == model.n_clusters_ else model.with_clusters(k)
+
+    tests = {
+        1: ("natural number of clusters", lambda m: natural_k_of(model, kind)),
+        2: ("diagonal dominance", diagonal_dominance_of),
+        3: ("self-starting", self_starting),
+        4: ("the cycle's period equals the motion's", lambda m: period({kind: m})),
+        5: ("too many clusters", lambda m: too_many_clusters(refit(natural))),
+        6: ("19 of 30 clusters on the walk's cycle", lambda m: walk_cycle(m) if kind == "walk" else _not_testable(
+            6, "the walk's cycle", "-", "the paper states it for the walk")),
+        7: ("projection reduces the deformity", projection_reduces_deformity),
+    }
+    out = []
+    for number, (statement, test) in tests.items():
+        results = {}
+        for key, k in (("paper_k", paper_k), ("natural_k", natural)):
+            if number in (1, 5) and results:  # judged on the natural k's model, whatever k
+                results[key] = results["paper_k"]
+                continue
+            results[key] = _guarded(number, statement, lambda: test(refit(k)))
+        out.append({"number": number, "statement": results["natural_k"].statement,
+                    "verdicts": {key: c.verdict for key, c in results.items()},
+                    "figures": {key: c.ours if c.verdict != NOT_TESTABLE else c.evidence["why not testable"]
+                                for key, c in results.items()}})
+    return out

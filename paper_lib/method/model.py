@@ -22,7 +22,7 @@ from ..data.bvh import Motion
 from ..errors import ParameterError
 from .clustering import cost_curve
 from .csspdm import CSSPDM
-from .markov import MarkovChain, runs
+from .markov import MarkovChain, SecondOrderChain, most_common_cycle, runs
 from .pdm import LinearPDM
 from .periods import data_period, gait_onset
 from .playback import KINDS, bone_length_error, through_keys
@@ -69,6 +69,12 @@ class MotionModel:
         Seed of every random step.
     fps : float or None, default None
         Resample the motions to this frame rate first (None keeps the capture rate).
+    order : 1 or 2, default 1
+        Order of the chain whose highest-probability cycle is the model's cycle: 1 is the
+        paper's; 2 predicts the next cluster from the last two (beyond the paper:
+        :class:`~paper_lib.method.markov.SecondOrderChain`), which follows a gait loop that
+        crosses itself, each cluster timed by the cluster it is entered from. ``chain_`` is
+        the first-order chain either way (Figure 9); ``chain2_`` the second-order one.
     n_jobs : int or None, default None
         Worker processes for the cost-curve sweep (None: one per available core). The
         results are bit-identical for every value.
@@ -86,7 +92,7 @@ class MotionModel:
 
     def __init__(self, alignment="root-horizontal", variance_kept=0.95, n_clusters=None, k_max=40,
                  rule="gain", tol=0.01, fuzziness=2.0, bound=paper.BOUND, n_init=10, random_state=0,
-                 fps=None, n_jobs=None, progress=False):
+                 fps=None, order=1, n_jobs=None, progress=False):
         self.alignment = alignment
         self.variance_kept = variance_kept
         self.n_clusters = n_clusters
@@ -98,6 +104,7 @@ class MotionModel:
         self.n_init = n_init
         self.random_state = random_state
         self.fps = fps
+        self.order = order
         self.n_jobs = n_jobs
         self.progress = progress
 
@@ -105,9 +112,11 @@ class MotionModel:
         """The constructor's parameters, as scikit-learn's estimators give them."""
         return {name: getattr(self, name) for name in (
             "alignment", "variance_kept", "n_clusters", "k_max", "rule", "tol", "fuzziness", "bound", "n_init",
-            "random_state", "fps", "n_jobs", "progress")}
+            "random_state", "fps", "order", "n_jobs", "progress")}
 
     def fit(self, motions) -> "MotionModel":
+        if self.order not in (1, 2) or isinstance(self.order, bool):
+            raise ParameterError(f"order must be 1 or 2; got {self.order!r}")
         motions = [motions] if isinstance(motions, Motion) else list(motions)
         if not motions:
             raise ParameterError("MotionModel.fit needs at least one motion")
@@ -153,8 +162,13 @@ class MotionModel:
                               random_state=self.random_state).fit(self.reduced_)
         self.labels_ = self.csspdm_.labels_
         self.chain_ = MarkovChain(self.n_clusters_).fit(self.sequence_labels())
-        self.cycle_ = self.chain_.dominant_cycle()
-        self.cycle_period_frames_ = self.chain_.cycle_period(self.cycle_)
+        if self.order == 2:
+            self.chain2_ = SecondOrderChain(self.n_clusters_).fit(self.sequence_labels())
+            self.cycle_ = self.chain2_.dominant_cycle()
+            self.cycle_period_frames_ = self.chain2_.cycle_period(self.cycle_)
+        else:
+            self.cycle_ = self.chain_.dominant_cycle()
+            self.cycle_period_frames_ = self.chain_.cycle_period(self.cycle_)
         return self
 
     def with_clusters(self, k: int) -> "MotionModel":
@@ -180,8 +194,12 @@ class MotionModel:
         return gait_onset(self.motions_[sequence])
 
     def cycle_dwell_times(self) -> np.ndarray:
-        """Expected frames per visit, 1 / (1 - p_ii), of each cluster on the cycle, in order."""
-        return self.chain_.dwell_times()[list(self.cycle_)]
+        """Expected frames per visit of each cluster on the cycle, in order: 1 / (1 - p_ii), or
+        with ``order=2`` the mean frames in a cluster entered from the one before it."""
+        c = list(self.cycle_)
+        if self.order == 2:
+            return np.array([self.chain2_.dwell_[(c[i - 1], c[i])] for i in range(len(c))])
+        return self.chain_.dwell_times()[c]
 
     def period_error(self, period_frames: float | None = None) -> float:
         """(period - data period) / data period, for the cycle's period or a given one (e.g.
@@ -299,6 +317,20 @@ class MotionModel:
         if not self.cycle_:
             out.append("the chain has no cycle (every path ends in a dead end): no cycle period and no "
                        "cycle playback; try a smaller k")
+            return out
+        error = self.period_error()
+        if np.isfinite(error) and abs(error) > 0.2:
+            out.append(f"the model's period ({self.cycle_period_frames_:.1f} frames) differs from the data's "
+                       f"({self.data_period_.frames}) by {error:+.0%}: the cycle may take a short cut where the "
+                       f"motion's loop crosses itself; try order 2 or a larger k")
+        covered = len(set(self.cycle_))
+        if covered < self.n_clusters_ / 2:
+            out.append(f"the cycle covers {covered} of the {self.n_clusters_} clusters: much of the motion is "
+                       f"off it; try order 2, or look at the start-up and the chain's other cycles")
+        cycles = {c for c in (most_common_cycle([p.cycle]) for p in self.chain_.paths()) if c}
+        if self.order == 1 and len(cycles) > 1:
+            out.append(f"the chain has {len(cycles)} cycles ({', '.join(str(list(c)) for c in sorted(cycles))}); "
+                       f"the model plays the one most starts lead to; try order 2 or another k")
         return out
 
     def summary(self) -> dict:
@@ -314,6 +346,8 @@ class MotionModel:
             "cycle_period_frames": round(period, 3) if np.isfinite(period) else None,
             "data_period_frames": None if self.data_period_ is None else int(self.data_period_.frames),
             "frame_time": float(self.frame_time_),
+            "order": int(self.order),
+            "period_error": round(float(self.period_error()), 4) if np.isfinite(self.period_error()) else None,
             "dropped_reference_pose": [bool(m.dropped_reference_pose) for m in self.motions_],
             "warnings": self.warnings(),
         }
