@@ -44,6 +44,16 @@ def toy_bvh(write):
 
 
 @pytest.fixture
+def gesture_bvh(tmp_path):
+    """A BVH of a one-way gesture (tests/bvh_fixtures.py): a motion with no cycle."""
+    import bvh_fixtures as fx
+
+    path = tmp_path / "raise.bvh"
+    fx.write(path, fx.Layout(fps=30), 60, gesture=True)
+    return path
+
+
+@pytest.fixture
 def write(tmp_path):
     """Write text to a file in tmp_path and return its path."""
     def _write(text, name="t.bvh"):

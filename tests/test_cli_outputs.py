@@ -44,11 +44,8 @@ def test_figures_reports_a_failing_cell_and_leaves_the_notebook(tmp_path):
     assert path.read_bytes() == before and list(tmp_path.iterdir()) == [path]
 
 
-def test_json_is_strict_and_a_motion_without_a_cycle_says_so(tmp_path):
-    import bvh_fixtures as fx
-
-    gesture = tmp_path / "raise.bvh"
-    fx.write(gesture, fx.Layout(fps=30), 60, gesture=True)
+def test_json_is_strict_and_a_motion_without_a_cycle_says_so(tmp_path, gesture_bvh):
+    gesture = gesture_bvh
     out = run("fit", str(gesture), "--json")
     assert out.returncode == 0, out.stderr
     result = strict_json(out.stdout)
@@ -93,12 +90,8 @@ def test_synthesize_mp4_is_a_deterministic_h264_video(tmp_path):
     assert b"avc1" in paths[0].read_bytes()[:4096]
 
 
-def test_claims_on_a_motion_without_a_cycle_are_not_testable_not_a_crash(tmp_path):
-    import bvh_fixtures as fx
-
-    gesture = tmp_path / "raise.bvh"
-    fx.write(gesture, fx.Layout(fps=30), 60, gesture=True)
-    out = run("claims", str(gesture), "--json")
+def test_claims_on_a_motion_without_a_cycle_are_not_testable_not_a_crash(gesture_bvh):
+    out = run("claims", str(gesture_bvh), "--json")
     assert out.returncode == 0, out.stderr
     result = strict_json(out.stdout)
     assert result["kind"] == "walk"  # a path has no description: the walk's k

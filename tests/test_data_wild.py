@@ -51,15 +51,8 @@ def test_skeleton_sizes():
     assert len(fx.skeleton()) == 21 and len(fx.skeleton(fingers=True)) == 51
 
 
-@pytest.fixture(scope="module")
-def gesture(tmp_path_factory):
-    path = tmp_path_factory.mktemp("gesture") / "raise.bvh"
-    fx.write(path, fx.Layout(fps=30), 60, gesture=True)
-    return path
-
-
-def test_a_motion_without_a_cycle_is_said_to_be_one(gesture):
-    model = pl.MotionModel().fit(pl.read_bvh(gesture))
+def test_a_motion_without_a_cycle_is_said_to_be_one(gesture_bvh):
+    model = pl.MotionModel().fit(pl.read_bvh(gesture_bvh))
     assert model.data_period_ is None
     summary = model.summary()
     assert summary["data_period_frames"] is None
