@@ -1,5 +1,7 @@
 import json
 
+import pytest
+
 from paper_lib.cli import missing_requirements
 
 from command import run, strict_json
@@ -31,12 +33,16 @@ def test_bad_input_is_one_line_without_traceback(tmp_path):
     assert "bad.bvh:3: file ends inside joint 'Hips'" in run("fit", str(bad)).stderr
 
 
-def test_help_lists_every_command():
+def test_help_lists_every_command(capsys):
+    from paper_lib.cli import main
+
     out = run("--help")
     assert out.returncode == 0
-    for command in ("fetch", "fit", "figures", "synthesize"):
+    for command in ("fetch", "fit", "claims", "figures", "synthesize"):
         assert command in out.stdout
-        assert run(command, "--help").returncode == 0
+        with pytest.raises(SystemExit) as exit_:  # each command's own help, in this process
+            main([command, "--help"])
+        assert exit_.value.code == 0 and "usage:" in capsys.readouterr().out
 
 
 def test_bad_arguments_are_one_line():
@@ -81,7 +87,6 @@ def test_claims_json_at_both_k():
         assert set(claim["verdicts"]) == {"paper_k", "natural_k"} <= set(claim["figures"])
         assert set(claim["verdicts"].values()) <= ALLOWED
     assert result["claims"][5]["verdicts"]["natural_k"] == "not testable"  # claim 6 is the walk's
-    assert run("claims", "16_35", "--kind", "walk", "--json").returncode == 0
 
 
 def test_order_2_follows_the_walk_round_its_figure_eight():

@@ -47,3 +47,20 @@ def test_sequences_are_kept_apart():
 def test_bad_alignment():
     with pytest.raises(ParameterError, match="alignment must be one of"):
         shape_matrix(pl.load_trial("16_35"), "sideways")
+
+
+def test_several_subjects_are_scaled_to_the_first_ones_height():
+    from paper_lib.method.shapes import size_scales, standing_height
+
+    a, b = pl.load_trial("07_01"), pl.load_trial("35_01")
+    scales = size_scales([a, b])
+    assert scales[0] == 1 and scales[1] == pytest.approx(standing_height(a) / standing_height(b))
+    ts = shape_matrix([a, b], "root-horizontal")
+    assert ts.size_scale == tuple(scales)
+    second = ts.to_poses(ts.X[a.n_frames:])
+    np.testing.assert_allclose(np.ptp(second[..., 1], axis=1), scales[1] * np.ptp(b.positions[..., 1], axis=1))
+    assert size_scales([a, b], "none").tolist() == [1, 1]
+    same = [pl.load_trial("16_35"), pl.load_trial("16_46")]  # one subject, one skeleton: left alone
+    assert size_scales(same).tolist() == [1, 1] and size_scales(same, "height").tolist() == [1, 1]
+    with pytest.raises(ParameterError, match="size must be one of"):
+        size_scales([a], "tall")

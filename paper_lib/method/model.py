@@ -54,6 +54,9 @@ class MotionModel:
         See :mod:`paper_lib.method.shapes`.
     variance_kept : float in (0, 1], default 0.95
         Variance kept by the linear PDM (the paper's value is lost).
+    size : "auto" | "height" | "none", default "auto"
+        Size normalisation of several subjects: each scaled to the first one's standing height
+        ("auto": only when their skeletons differ). See :mod:`paper_lib.method.shapes`.
     n_clusters : int or None, default None
         Clusters of the CSSPDM; None uses the natural k of the cost curve.
     k_max : int, default 40
@@ -90,11 +93,12 @@ class MotionModel:
     data_period_ (None when the reduced trajectory shows no period), frame_time_.
     """
 
-    def __init__(self, alignment="root-horizontal", variance_kept=0.95, n_clusters=None, k_max=40,
+    def __init__(self, alignment="root-horizontal", variance_kept=0.95, size="auto", n_clusters=None, k_max=40,
                  rule="gain", tol=0.01, fuzziness=2.0, bound=paper.BOUND, n_init=10, random_state=0,
                  fps=None, order=1, n_jobs=None, progress=False):
         self.alignment = alignment
         self.variance_kept = variance_kept
+        self.size = size
         self.n_clusters = n_clusters
         self.k_max = k_max
         self.rule = rule
@@ -111,7 +115,7 @@ class MotionModel:
     def get_params(self) -> dict:
         """The constructor's parameters, as scikit-learn's estimators give them."""
         return {name: getattr(self, name) for name in (
-            "alignment", "variance_kept", "n_clusters", "k_max", "rule", "tol", "fuzziness", "bound", "n_init",
+            "alignment", "variance_kept", "size", "n_clusters", "k_max", "rule", "tol", "fuzziness", "bound", "n_init",
             "random_state", "fps", "order", "n_jobs", "progress")}
 
     def fit(self, motions) -> "MotionModel":
@@ -138,7 +142,7 @@ class MotionModel:
             self.body_ = motions[0].body
             self.template_ = motions[0]
             self.velocity_ = _mean_velocity(motions)
-            self.training_ = shape_matrix(motions, self.alignment)
+            self.training_ = shape_matrix(motions, self.alignment, size=self.size)
             self.pdm_ = LinearPDM(self.variance_kept, self.bound).fit(self.training_.X)
             self.reduced_ = self.pdm_.project(self.training_.X)
             # No more clusters than distinct frames (an exactly repeating motion has fewer),

@@ -15,6 +15,11 @@ the shapes (translation, rotation, scale) before PCA; for motion that is a choic
 
 Several motions (several trials of one movement) are stacked; ``lengths`` keeps where each
 sequence ends, so that transitions are later counted within sequences only.
+
+Subjects differ in size. ``size="height"`` scales each motion about its root's first position
+so that its skeleton's standing height (the vertical extent of its rest pose) equals the first
+motion's; ``"auto"`` (the default) does so only when the motions' skeletons differ (several
+subjects), and ``"none"`` never. The scale of each motion is kept in ``TrainingSet.size_scale``.
 """
 
 from __future__ import annotations
@@ -26,6 +31,29 @@ import numpy as np
 from ..errors import ParameterError
 
 ALIGNMENTS = ("none", "root-horizontal", "procrustes")
+SIZES = ("auto", "height", "none")
+
+
+def standing_height(motion) -> float:
+    """The vertical extent of the motion's skeleton in its rest pose (every channel zero),
+    end sites included: the subject's height in the file's units."""
+    from ..data.bvh import forward_kinematics
+
+    rest = forward_kinematics(motion.skeleton, np.zeros((1, motion.skeleton.n_channels)))[0]
+    return float(np.ptp(rest[:, 1]))
+
+
+def size_scales(motions, size: str = "auto") -> np.ndarray:
+    """The factor each motion's positions are scaled by (see module docstring)."""
+    if size not in SIZES:
+        raise ParameterError(f"size must be one of {', '.join(SIZES)}; got {size!r}")
+    same = all(np.array_equal(m.skeleton.offsets, motions[0].skeleton.offsets) for m in motions)
+    if size == "none" or (size == "auto" and same):
+        return np.ones(len(motions))
+    heights = np.array([standing_height(m) for m in motions])
+    if np.any(heights <= 0):
+        raise ParameterError("a skeleton has no height in its rest pose: pass size='none'")
+    return heights[0] / heights
 
 
 @dataclass(frozen=True)
@@ -40,6 +68,7 @@ class TrainingSet:
     lengths: tuple[int, ...]
     n_points: int
     alignment: str
+    size_scale: tuple[float, ...]
     translation: np.ndarray
     rotation: np.ndarray
     scale: np.ndarray
@@ -75,7 +104,7 @@ def _kabsch(P, Q):
 
 
 def shape_matrix(motions, alignment: str = "root-horizontal", root: int = 0,
-                 procrustes_iterations: int = 20) -> TrainingSet:
+                 procrustes_iterations: int = 20, size: str = "auto") -> TrainingSet:
     """Stack one or more motions into an aligned training matrix (see module docstring)."""
     from ..data.bvh import Motion
 
@@ -89,7 +118,9 @@ def shape_matrix(motions, alignment: str = "root-horizontal", root: int = 0,
     shapes = {m.positions.shape[1] for m in motions}
     if len(shapes) != 1:
         raise ParameterError(f"all motions must have the same points; got point counts {sorted(shapes)}")
-    W = np.concatenate([m.positions for m in motions])
+    scales = size_scales(motions, size)
+    W = np.concatenate([m.positions if s == 1 else m.positions[0, root] + s * (m.positions - m.positions[0, root])
+                        for m, s in zip(motions, scales)])
     n, J, _ = W.shape
     translation = np.zeros((n, 3))
     rotation = np.broadcast_to(np.eye(3), (n, 3, 3)).copy()
@@ -112,4 +143,5 @@ def shape_matrix(motions, alignment: str = "root-horizontal", root: int = 0,
             mean = new_mean
     A = np.einsum("npi,nij->npj", (W - translation[:, None]) * scale[:, None, None], rotation)
     return TrainingSet(X=A.reshape(n, 3 * J), lengths=tuple(m.n_frames for m in motions), n_points=J,
-                       alignment=alignment, translation=translation, rotation=rotation, scale=scale)
+                       alignment=alignment, size_scale=tuple(float(s) for s in scales), translation=translation,
+                       rotation=rotation, scale=scale)
