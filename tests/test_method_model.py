@@ -133,3 +133,13 @@ def test_order_2_model_uses_the_second_order_cycle_and_its_timing(run, run_model
     assert two.with_clusters(12).order == 2
     with pytest.raises(ParameterError, match="order must be 1 or 2"):
         pl.MotionModel(order=3).fit(run)
+
+
+def test_patch_variance_kept_flattens_the_patches(run, run_model):
+    flat = pl.MotionModel(patch_variance_kept=0.5).fit(run)
+    assert max(len(p.eigenvalues) for p in flat.csspdm_.patches_) < max(
+        len(p.eigenvalues) for p in run_model.csspdm_.patches_)
+    np.testing.assert_array_equal(flat.labels_, run_model.labels_)  # the clusters are the same
+    assert flat.with_clusters(12).patch_variance_kept == 0.5
+    with pytest.raises(ParameterError, match="patch_variance_kept"):
+        pl.MotionModel(patch_variance_kept=0).fit(run)

@@ -66,6 +66,10 @@ class MotionModel:
         Fuzzy k-means exponent.
     bound : float, default 3.0
         +-bound sqrt(lambda) limits, in the linear PDM and in every patch (the paper's 3).
+    patch_variance_kept : float in (0, 1], default 1.0
+        Variance each patch's local PCA keeps. The paper says only "performing further PCA upon
+        its members"; 1.0 keeps every local mode with non-zero variance (a patch is then a box
+        in the reduced space), a smaller value flattens patches onto their main local modes.
     n_init : int, default 10
         k-means restarts (the paper does not say).
     random_state : int, default 0
@@ -94,8 +98,8 @@ class MotionModel:
     """
 
     def __init__(self, alignment="root-horizontal", variance_kept=0.95, size="auto", n_clusters=None, k_max=40,
-                 rule="gain", tol=0.01, fuzziness=2.0, bound=paper.BOUND, n_init=10, random_state=0,
-                 fps=None, order=1, n_jobs=None, progress=False):
+                 rule="gain", tol=0.01, fuzziness=2.0, bound=paper.BOUND, patch_variance_kept=1.0, n_init=10,
+                 random_state=0, fps=None, order=1, n_jobs=None, progress=False):
         self.alignment = alignment
         self.variance_kept = variance_kept
         self.size = size
@@ -105,6 +109,7 @@ class MotionModel:
         self.tol = tol
         self.fuzziness = fuzziness
         self.bound = bound
+        self.patch_variance_kept = patch_variance_kept
         self.n_init = n_init
         self.random_state = random_state
         self.fps = fps
@@ -115,8 +120,8 @@ class MotionModel:
     def get_params(self) -> dict:
         """The constructor's parameters, as scikit-learn's estimators give them."""
         return {name: getattr(self, name) for name in (
-            "alignment", "variance_kept", "size", "n_clusters", "k_max", "rule", "tol", "fuzziness", "bound", "n_init",
-            "random_state", "fps", "order", "n_jobs", "progress")}
+            "alignment", "variance_kept", "size", "n_clusters", "k_max", "rule", "tol", "fuzziness", "bound",
+            "patch_variance_kept", "n_init", "random_state", "fps", "order", "n_jobs", "progress")}
 
     def fit(self, motions) -> "MotionModel":
         if self.order not in (1, 2) or isinstance(self.order, bool):
@@ -162,8 +167,8 @@ class MotionModel:
 
     def _fit_clusters(self) -> "MotionModel":
         """Steps 5-7 at ``n_clusters_``: patches, Markov chain, cycle and its period."""
-        self.csspdm_ = CSSPDM(self.n_clusters_, self.fuzziness, self.bound, n_init=self.n_init,
-                              random_state=self.random_state).fit(self.reduced_)
+        self.csspdm_ = CSSPDM(self.n_clusters_, self.fuzziness, self.bound, self.patch_variance_kept,
+                              n_init=self.n_init, random_state=self.random_state).fit(self.reduced_)
         self.labels_ = self.csspdm_.labels_
         self.chain_ = MarkovChain(self.n_clusters_).fit(self.sequence_labels())
         if self.order == 2:
