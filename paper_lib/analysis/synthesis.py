@@ -22,7 +22,7 @@ import numpy as np
 from .._atomic import atomic_path
 from ..data.bvh_writer import write_bvh
 from ..errors import ParameterError
-from ..method.periods import data_period, mean_return_time
+from ..method.periods import data_period, mean_return_time, min_period_frames
 from ..method.playback import KINDS, roughness
 
 
@@ -43,7 +43,7 @@ def synthesised_period(model, B, mode: str, n_frames: int, random_state: int = 0
     sampled motion, whose phase drifts with the random dwell times, the mean time between
     returns to the cycle's first state over a sampled sequence of ``n_frames``."""
     if mode == "cycle":
-        return float(data_period(B, min_period=max(2, int(round(0.3 / model.frame_time_)))).frames)
+        return float(data_period(B, min_period=min_period_frames(model.frame_time_)).frames)
     return mean_return_time(model.sample_labels(n_frames, random_state), model.cycle_[0])
 
 

@@ -27,21 +27,11 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from .._atomic import atomic_path
+from .._geometry import kabsch
 from ..errors import ParameterError
 from .bvh import Motion, Skeleton
 
 _EPS = 1e-9
-
-
-def _kabsch(O, D) -> np.ndarray:
-    """Rotations R (n, 3, 3) minimising sum |R o_i - d_i|^2; O (m, 3) rest vectors, D (n, m, 3)."""
-    H = np.einsum("mi,nmj->nij", O, D)
-    U, _, Vt = np.linalg.svd(H)
-    V = np.transpose(Vt, (0, 2, 1))
-    d = np.sign(np.linalg.det(V @ np.transpose(U, (0, 2, 1))))
-    S = np.broadcast_to(np.eye(3), H.shape).copy()
-    S[:, 2, 2] = d
-    return V @ S @ np.transpose(U, (0, 2, 1))
 
 
 def _swing(a, b) -> np.ndarray:
@@ -112,7 +102,7 @@ def solve_rotations(template: Motion, positions) -> np.ndarray:
                           if np.linalg.norm(sk.offsets[g]) > _EPS]
         reference = parent @ rest[j]
         if len(pairs) >= 2:
-            world[:, j] = _kabsch(np.array([o for o, _ in pairs]), np.stack([d for _, d in pairs], axis=1))
+            world[:, j] = kabsch(np.stack([d for _, d in pairs], axis=1), np.array([o for o, _ in pairs]))
         elif len(pairs) == 1:
             o, d = pairs[0]
             world[:, j] = _swing(reference @ o, d) @ reference

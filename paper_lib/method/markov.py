@@ -47,14 +47,21 @@ def runs(labels):
     return labels[starts], np.diff(np.r_[starts, len(labels)])
 
 
+def canonical_cycle(cycle) -> tuple[int, ...]:
+    """A cycle written from its lowest state, so that rotations of one cycle compare equal."""
+    if not len(cycle):
+        return ()
+    r = int(np.argmin(cycle))
+    return tuple(cycle[r:]) + tuple(cycle[:r])
+
+
 def most_common_cycle(cycles) -> tuple[int, ...]:
     """The cycle that occurs most often among ``cycles`` (each rotated to start at its lowest
     state; ties: the longer, then the lower states); empty if all are empty."""
     counts = Counter()
     for cycle in cycles:
         if cycle:
-            r = int(np.argmin(cycle))
-            counts[tuple(cycle[r:]) + tuple(cycle[:r])] += 1
+            counts[canonical_cycle(cycle)] += 1
     if not counts:
         return ()
     return max(counts, key=lambda c: (counts[c], len(c), tuple(-x for x in c)))

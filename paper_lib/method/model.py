@@ -22,9 +22,9 @@ from ..data.bvh import Motion
 from ..errors import ParameterError
 from .clustering import cost_curve
 from .csspdm import CSSPDM
-from .markov import MarkovChain, SecondOrderChain, most_common_cycle, runs
+from .markov import MarkovChain, SecondOrderChain, canonical_cycle, runs
 from .pdm import LinearPDM
-from .periods import data_period, gait_onset
+from .periods import data_period, gait_onset, min_period_frames
 from .playback import KINDS, bone_length_error, through_keys
 from .shapes import shape_matrix
 
@@ -157,9 +157,8 @@ class MotionModel:
             self.cost_curve_ = cost_curve(self.reduced_, k_max, self.n_init, self.random_state, self.rule,
                                           self.tol, self.progress, self.n_jobs)
             try:
-                # 0.3 s is shorter than any human stride, at whatever frame rate.
-                min_period = max(2, int(round(0.3 / self.frame_time_)))
-                self.data_period_ = data_period(self.training_.split(self.reduced_), min_period=min_period)
+                self.data_period_ = data_period(self.training_.split(self.reduced_),
+                                                min_period=min_period_frames(self.frame_time_))
             except ParameterError:  # not periodic in shape space (e.g. unaligned travel): no period
                 self.data_period_ = None
         self.n_clusters_ = self.cost_curve_.natural_k if self.n_clusters is None else self.n_clusters
@@ -336,7 +335,7 @@ class MotionModel:
         if covered < self.n_clusters_ / 2:
             out.append(f"the cycle covers {covered} of the {self.n_clusters_} clusters: much of the motion is "
                        f"off it; try order 2, or look at the start-up and the chain's other cycles")
-        cycles = {c for c in (most_common_cycle([p.cycle]) for p in self.chain_.paths()) if c}
+        cycles = {canonical_cycle(p.cycle) for p in self.chain_.paths() if p.cycle}
         if self.order == 1 and len(cycles) > 1:
             out.append(f"the chain has {len(cycles)} cycles ({', '.join(str(list(c)) for c in sorted(cycles))}); "
                        f"the model plays the one most starts lead to; try order 2 or another k")

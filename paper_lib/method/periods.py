@@ -77,6 +77,12 @@ def data_period(sequences, min_period: int = 36, max_fraction: float = 0.75,
     return PeriodEstimate(frames=int(peaks[r[peaks] >= peak_ratio * best][0]), lags=lags, autocorrelation=r)
 
 
+def min_period_frames(frame_time: float, seconds: float = 0.3) -> int:
+    """The shortest period searched for, in frames: 0.3 s is shorter than any human stride,
+    at whatever frame rate."""
+    return max(2, int(round(seconds / frame_time)))
+
+
 def mean_return_time(labels, state: int) -> float:
     """Mean frames between successive entries into ``state``: the period of a label sequence
     whose timing is random (sampled dwell times), where autocorrelation smears."""

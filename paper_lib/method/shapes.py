@@ -28,6 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._geometry import kabsch
 from ..errors import ParameterError
 
 ALIGNMENTS = ("none", "root-horizontal", "procrustes")
@@ -92,17 +93,6 @@ class TrainingSet:
                 + self.translation[frames, None, :])
 
 
-def _kabsch(P, Q):
-    """Rotations R (n, 3, 3) minimising |P_n @ R_n - Q| for centred point sets P (n, J, 3)."""
-    H = np.einsum("npi,pj->nij", P, Q)
-    U, _, Vt = np.linalg.svd(H)
-    d = np.sign(np.linalg.det(U @ Vt))
-    D = np.zeros_like(H)
-    D[:, 0, 0] = D[:, 1, 1] = 1
-    D[:, 2, 2] = d
-    return U @ D @ Vt
-
-
 def shape_matrix(motions, alignment: str = "root-horizontal", root: int = 0,
                  procrustes_iterations: int = 20, size: str = "auto") -> TrainingSet:
     """Stack one or more motions into an aligned training matrix (see module docstring)."""
@@ -130,14 +120,14 @@ def shape_matrix(motions, alignment: str = "root-horizontal", root: int = 0,
     elif alignment == "procrustes":
         translation = W.mean(axis=1)
         C = W - translation[:, None]
-        size = np.linalg.norm(C, axis=(1, 2))
-        scale = size.mean() / size  # keep the data's own units: unit mean size would hide them
+        extent = np.linalg.norm(C, axis=(1, 2))
+        scale = extent.mean() / extent  # keep the data's own units: unit mean size would hide them
         C = C * scale[:, None, None]
         mean = C[0]
         for _ in range(procrustes_iterations):
-            rotation = _kabsch(C, mean)
+            rotation = kabsch(C, mean)
             new_mean = np.einsum("npi,nij->pj", C, rotation) / n
-            new_mean *= size.mean() / np.linalg.norm(new_mean)
+            new_mean *= extent.mean() / np.linalg.norm(new_mean)
             if np.allclose(new_mean, mean, atol=1e-10):
                 break
             mean = new_mean
