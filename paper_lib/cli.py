@@ -93,8 +93,7 @@ def _fit(args):
         print(f"warning: {warning}")
 
 
-OUTPUTS = {".bvh": "BVH on the training skeleton", ".gif": "animation", ".mp4": "H.264 video",
-           ".npz": "joint positions", ".csv": "joint positions"}
+OUTPUTS = (".bvh", ".gif", ".mp4", ".npz", ".csv")
 VIDEO_FPS = {".gif": 20.0, ".mp4": 30.0}
 
 
@@ -105,8 +104,7 @@ def _synthesize(args):
     out = Path(args.out)
     kind = out.suffix.lower()
     if kind not in OUTPUTS:
-        names = list(OUTPUTS)
-        raise PaperLibError(f"--out {out}: expected a {', '.join(names[:-1])} or {names[-1]} file name")
+        raise PaperLibError(f"--out {out}: expected a {', '.join(OUTPUTS[:-1])} or {OUTPUTS[-1]} file name")
     if not out.parent.is_dir():
         raise PaperLibError(f"--out {out}: directory {out.parent} does not exist")
     if not args.seconds > 0:

@@ -41,3 +41,13 @@ def test_bad_file_type_writes_nothing(tmp_path):
     with pytest.raises(ParameterError, match=r"\.npz or \.csv"):
         save_positions(tmp_path / "x.txt", np.zeros((2, 2, 3)), BODY, 0.1)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_bvh_round_trip_measures_the_written_walk(run_model, tmp_path):
+    from paper_lib.analysis.synthesis import body_height, bvh_round_trip
+
+    trip = bvh_round_trip(run_model, 1.0, tmp_path)
+    assert trip.motion.n_frames == 120 and (tmp_path / "walk.bvh").exists()
+    assert trip.height == body_height(run_model) and 0 < trip.mean_error_of_height < 0.02
+    assert trip.max_error_of_height >= trip.mean_error_of_height
+    assert trip.speed == pytest.approx(np.linalg.norm(run_model.velocity_), rel=0.1)

@@ -48,6 +48,13 @@ def _not_testable(number, statement, paper, reason) -> Claim:
 NO_PERIOD = "the training motion shows no period"
 
 
+def _missing(m, cycle: bool = True) -> str | None:
+    """Why a period claim cannot be tested on model m (no period, or no cycle), or None."""
+    if m.data_period_ is None:
+        return NO_PERIOD
+    return "the chain has no cycle" if cycle and not m.cycle_ else None
+
+
 def _r(x, nd=3):
     return float(np.round(x, nd))
 
@@ -141,8 +148,8 @@ def period(models: dict, tolerance=0.1) -> Claim:
     statement = "with the natural k the cycle's period equals the training motion's period"
     rows, ok = {}, []
     for label, m in models.items():
-        if m.data_period_ is None or not m.cycle_:
-            rows[label] = f"not testable: {NO_PERIOD if m.data_period_ is None else 'the chain has no cycle'}"
+        if _missing(m):
+            rows[label] = f"not testable: {_missing(m)}"
             continue
         twice = m.with_clusters(2 * m.n_clusters_)
         ok.append(abs(m.period_error()) <= tolerance)
@@ -174,7 +181,7 @@ def too_many_clusters(model, ks=None) -> Claim:
     from scipy.stats import spearmanr
 
     statement = "too many clusters: unequal key-frame spacing (jerky); above 2x natural k, multiples of the period"
-    if model.data_period_ is None:
+    if _missing(model, cycle=False):
         return _not_testable(5, statement, "jerky above the natural k; multiples of the period above 2x", NO_PERIOD)
     k0 = model.n_clusters_
     ks = list(ks or range(5, 3 * k0 + 1))
@@ -216,9 +223,8 @@ def projection_reduces_deformity(model) -> Claim:
     each frame to the closest allowable shape. Holds when both fall; partly when one does.
     Not testable without a cycle to play back (or a periodic motion)."""
     statement = "interpolated frames deviate from the model; projection into the constrained space reduces it"
-    if model.data_period_ is None or not model.cycle_:
-        return _not_testable(7, statement, "slight deformities, reduced by projection",
-                             NO_PERIOD if model.data_period_ is None else "the chain has no cycle")
+    if _missing(model):
+        return _not_testable(7, statement, "slight deformities, reduced by projection", _missing(model))
     raw = model.synthesize(project=False)
     projected = model.csspdm_.closest_allowable(raw)[0]
     before, after = model.deformity(raw), model.deformity(projected)
@@ -280,24 +286,30 @@ def at_both_k(model, kind: str) -> list[dict]:
             raise ParameterError(f"k = {k} is more than the {n_frames} frames")
         return model if k == model.n_clusters_ else model.with_clusters(k)
 
-    tests = {
-        1: ("natural number of clusters", lambda m: natural_k_of(model, kind)),
+    # Claims 1 and 5 are about the natural k itself: judged once, shown under both keys (and
+    # no model at the paper's k is fitted for them, which a short motion could not have).
+    once = {
+        1: ("natural number of clusters", lambda: natural_k_of(model, kind)),
+        5: ("too many clusters", lambda: too_many_clusters(refit(natural))),
+    }
+    per_k = {
         2: ("diagonal dominance", diagonal_dominance_of),
         3: ("self-starting", self_starting),
         4: ("the cycle's period equals the motion's", lambda m: period({kind: m})),
-        5: ("too many clusters", lambda m: too_many_clusters(refit(natural))),
         6: ("19 of 30 clusters on the walk's cycle", lambda m: walk_cycle(m) if kind == "walk" else _not_testable(
             6, "the walk's cycle", "-", "the paper states it for the walk")),
         7: ("projection reduces the deformity", projection_reduces_deformity),
     }
     out = []
-    for number, (statement, test) in tests.items():
-        results = {}
-        for key, k in (("paper_k", paper_k), ("natural_k", natural)):
-            if number in (1, 5) and results:  # judged on the natural k's model, whatever k
-                results[key] = results["paper_k"]
-                continue
-            results[key] = _guarded(number, statement, lambda: test(refit(k)))
+    for number in range(1, 8):
+        if number in once:
+            statement, test = once[number]
+            claim = _guarded(number, statement, test)
+            results = {"paper_k": claim, "natural_k": claim}
+        else:
+            statement, test = per_k[number]
+            results = {key: _guarded(number, statement, lambda k=k: test(refit(k)))
+                       for key, k in (("paper_k", paper_k), ("natural_k", natural))}
         out.append({"number": number, "statement": results["natural_k"].statement,
                     "verdicts": {key: c.verdict for key, c in results.items()},
                     "figures": {key: c.ours if c.verdict != NOT_TESTABLE else c.evidence["why not testable"]

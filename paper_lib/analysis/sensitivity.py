@@ -63,10 +63,6 @@ def largest_period_ratio_beyond(rows, factor: float = paper.MULTIPLE_PERIOD_FACT
     return max(ratios) if ratios else None
 
 
-ORDER_HEADERS = ("k", "order-1 cycle", "order-1 period error", "order-2 cycle",
-                 "order-2 error, order-1 dwell", "order-2 error, context dwell")
-
-
 @dataclass(frozen=True)
 class OrderComparison:
     """First- against second-order chain at one k: cycle lengths and period errors, the
@@ -79,13 +75,6 @@ class OrderComparison:
     order2_distinct: int
     order2_error_order1_dwell: float
     order2_error_context_dwell: float
-
-    def row(self):
-        def pct(x):
-            return f"{x:+.1%}" if np.isfinite(x) else "n/a"
-        return (self.k, self.order1_cycle, pct(self.order1_error),
-                f"{self.order2_cycle} ({self.order2_distinct} distinct)",
-                pct(self.order2_error_order1_dwell), pct(self.order2_error_context_dwell))
 
 
 def order_comparison(model: MotionModel, ks) -> list[OrderComparison]:

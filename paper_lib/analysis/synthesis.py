@@ -80,6 +80,12 @@ def training_smoothness(model) -> dict:
     return {"roughness": roughness(model.reduced_, model.frame_time_), **model.deformity(model.reduced_)}
 
 
+def body_height(model) -> float:
+    """The first training motion's vertical extent over all its frames: the length that
+    errors and spreads are given as fractions of."""
+    return float(np.ptp(model.template_.positions[..., 1]))
+
+
 def phase_spread(model, poses, labels) -> float:
     """How much joint positions vary at one phase of the motion: for each cluster on the cycle
     (a phase of the stride) holding two frames or more, the root-mean-square distance of its
@@ -109,7 +115,7 @@ def variation(model, n_frames: int, random_state: int = 0) -> list[VariationChec
     drawing from each patch's modes (:meth:`MotionModel.synthesize`, ``variation=True``):
     how much joint positions vary at the same phase, and how far the poses are from rigid
     bodies and from the model. Synthesised frames are given the phase of their nearest patch."""
-    height = float(np.ptp(model.template_.positions[..., 1]))
+    height = body_height(model)
     train = model.training_.to_poses(model.training_.X)
     rows = [("training frames", train, model.labels_, model.reduced_)]
     for label, vary in (("sampled, patch means", False), ("sampled, patch variation", True)):
@@ -121,6 +127,37 @@ def variation(model, n_frames: int, random_state: int = 0) -> list[VariationChec
         d = model.deformity(B)
         out.append(VariationCheck(label, spread, spread / height, d["bone_length_error"], d["distance_to_model"]))
     return out
+
+
+@dataclass(frozen=True)
+class BVHRoundTrip:
+    """A synthesised walk written as BVH and read back: what an animation tool would get."""
+
+    motion: object  # the Motion read back
+    error: np.ndarray  # (frames, joints) distance from the synthesised joint positions
+    height: float  # the training motion's vertical extent, for relative errors
+    speed: float  # the read-back root's horizontal speed, units per second
+
+    @property
+    def mean_error_of_height(self) -> float:
+        return float(self.error.mean() / self.height)
+
+    @property
+    def max_error_of_height(self) -> float:
+        return float(self.error.max() / self.height)
+
+
+def bvh_round_trip(model, seconds: float, folder) -> BVHRoundTrip:
+    """Synthesise ``seconds`` of the cycle, travelling, write it as BVH in ``folder``
+    (:func:`save_bvh`), read it back with ``read_bvh`` and measure it."""
+    from ..data import read_bvh
+
+    poses = model.travel(model.poses(model.synthesize(int(seconds / model.frame_time_))))
+    back = read_bvh(save_bvh(Path(folder) / "walk.bvh", model, poses))
+    moved = (back.positions[-1, 0] - back.positions[0, 0])[[0, 2]]
+    return BVHRoundTrip(back, np.linalg.norm(back.positions - poses, axis=2),
+                        body_height(model),
+                        float(np.linalg.norm(moved) / ((back.n_frames - 1) * back.frame_time)))
 
 
 def save_bvh(path, model, poses):

@@ -30,8 +30,8 @@ from .shapes import shape_matrix
 
 SYNTHESIS_MODES = ("cycle", "sample")
 # Fitted by steps 1-4 and shared, read-only, by every refit at another k (with_clusters).
-_STEPS_1_TO_4 = ("motions_", "frame_time_", "body_", "template_", "velocity_", "training_", "pdm_", "reduced_",
-                 "cost_curve_", "data_period_")
+_STEPS_1_TO_4 = ("motions_", "frame_time_", "velocity_", "training_", "pdm_", "reduced_", "cost_curve_",
+                 "data_period_")
 
 
 def _mean_velocity(motions) -> np.ndarray:
@@ -144,8 +144,6 @@ class MotionModel:
         with threadpool_limits(1):
             self.motions_ = tuple(motions)
             self.frame_time_ = motions[0].frame_time
-            self.body_ = motions[0].body
-            self.template_ = motions[0]
             self.velocity_ = _mean_velocity(motions)
             self.training_ = shape_matrix(motions, self.alignment, size=self.size)
             self.pdm_ = LinearPDM(self.variance_kept, self.bound).fit(self.training_.X)
@@ -190,6 +188,16 @@ class MotionModel:
             setattr(other, name, getattr(self, name))
         other.n_clusters_ = int(k)
         return other._fit_clusters()
+
+    @property
+    def template_(self) -> Motion:
+        """The first training motion: the skeleton and rest pose of BVH exports."""
+        return self.motions_[0]
+
+    @property
+    def body_(self):
+        """The first training motion's joints: names, parents, bone lengths."""
+        return self.motions_[0].body
 
     # --- periods ------------------------------------------------------------------------
 
@@ -344,7 +352,7 @@ class MotionModel:
     def summary(self) -> dict:
         """The key numbers, as plain Python values: strict JSON (None, never NaN, with the reason
         in ``warnings``)."""
-        period = float(self.cycle_period_frames_)
+        period, error = float(self.cycle_period_frames_), self.period_error()
         return {
             "natural_k": int(self.cost_curve_.natural_k),
             "n_clusters": int(self.n_clusters_),
@@ -355,7 +363,7 @@ class MotionModel:
             "data_period_frames": None if self.data_period_ is None else int(self.data_period_.frames),
             "frame_time": float(self.frame_time_),
             "order": int(self.order),
-            "period_error": round(float(self.period_error()), 4) if np.isfinite(self.period_error()) else None,
+            "period_error": round(float(error), 4) if np.isfinite(error) else None,
             "dropped_reference_pose": [bool(m.dropped_reference_pose) for m in self.motions_],
             "warnings": self.warnings(),
         }

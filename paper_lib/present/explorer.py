@@ -16,14 +16,13 @@ from functools import lru_cache
 
 import matplotlib.pyplot as plt
 import numpy as np
-from matplotlib.patches import Polygon
 
 from ..data import load_trial, registry
 from ..errors import ParameterError
 from ..method import MotionModel
 from ..method.clustering import natural_k
 from ..method.shapes import ALIGNMENTS
-from .figures import stick_figures
+from .figures import draw_patches, stick_figures
 
 VARIANCES = (0.8, 0.9, 0.95, 0.99)
 TOLERANCES = (0.02, 0.01, 0.005, 0.002, 0.001)
@@ -98,11 +97,7 @@ class Explorer:
         ax.set(yscale="log", xlabel="k", ylabel="cost(k) / cost(1)", title="cost curve")
         ax.legend(fontsize=8)
         ax = fig.add_subplot(grid[0, 1])
-        B = m.reduced_
-        ax.plot(B[:, 0], B[:, 1], ".", ms=2, color="0.6")
-        for s, patch in enumerate(m.csspdm_.patches_):
-            if len(patch.bounds):
-                ax.add_patch(Polygon(patch.corners(), closed=True, fill=False, lw=0.8, color=f"C{s % 10}"))
+        draw_patches(ax, m)
         keys = m.key_frames()
         if len(keys):
             loop = np.vstack([keys, keys[:1]])

@@ -148,15 +148,21 @@ def fig06_cost_curves(models: dict, paper_k: dict):
 
 # --- Figure 7 and Figure 1: the CSSPDM ----------------------------------------------------
 
+def draw_patches(ax, model):
+    """The reduced data (modes 1, 2) as grey dots and each patch's +-3 sqrt(lambda) box as a
+    rectangle along its first two local modes (Figure 7)."""
+    B = model.reduced_
+    ax.plot(B[:, 0], B[:, 1], ".", ms=2, color="0.55")
+    for k, patch in enumerate(model.csspdm_.patches_):
+        if len(patch.bounds):
+            ax.add_patch(Polygon(patch.corners(), closed=True, fill=False, lw=0.9, color=f"C{k % 10}"))
+
+
 def fig07_constraints(models: dict):
     """Figure 7: reduced data (modes 1, 2) with every cluster's bounds as a rectangle."""
     fig, axes = plt.subplots(1, len(models), figsize=(4.6 * len(models), 4.2), squeeze=False)
     for ax, (label, m) in zip(axes[0], models.items()):
-        B = m.reduced_
-        ax.plot(B[:, 0], B[:, 1], ".", ms=2, color="0.55")
-        for k, patch in enumerate(m.csspdm_.patches_):
-            if len(patch.bounds):
-                ax.add_patch(Polygon(patch.corners(), closed=True, fill=False, lw=0.9, color=f"C{k % 10}"))
+        draw_patches(ax, m)
         ax.set(title=f"{label}: {m.n_clusters_} clusters", xlabel="b1", ylabel="b2")
         ax.set_aspect("equal", "datalim")
     fig.tight_layout()

@@ -27,8 +27,12 @@ def outcomes_table(rows) -> str:
                    _fmt(r.cycle_period, ".1f"), _fmt(r.period_error, "+.1%")) for r in rows], OUTCOME_HEADERS)
 
 
+ORDER_HEADERS = ("k", "order-1 cycle", "order-1 period error", "order-2 cycle",
+                 "order-2 error, order-1 dwell", "order-2 error, context dwell")
+
+
 def order_table(rows) -> str:
     """First- against second-order chains (:class:`paper_lib.analysis.sensitivity.OrderComparison`)."""
-    from ..analysis.sensitivity import ORDER_HEADERS
-
-    return table([r.row() for r in rows], ORDER_HEADERS)
+    return table([(r.k, r.order1_cycle, _fmt(r.order1_error, "+.1%"), f"{r.order2_cycle} ({r.order2_distinct} distinct)",
+                   _fmt(r.order2_error_order1_dwell, "+.1%"), _fmt(r.order2_error_context_dwell, "+.1%"))
+                  for r in rows], ORDER_HEADERS)
