@@ -50,25 +50,35 @@ def kind_of(items) -> str:
     from .data import registry
 
     trials = registry()
-    described = [trials[x].description for x in items if x in trials]
-    return "run" if described and all("run" in d for d in described) else "walk"
+    kinds = [trials[x].kind for x in items if x in trials]
+    return "run" if kinds and all(k == "run" for k in kinds) else "walk"
 
 
 def _claims(args):
-    from .analysis.claims import at_both_k
+    from .analysis import claims
 
-    model = _model(args, progress=not args.json)
     kind = args.kind or kind_of(args.motions)
-    result = {"motions": list(args.motions), "kind": kind, "natural_k": int(model.cost_curve_.natural_k),
-              "paper_k": int(paper.NATURAL_K[kind]),
-              "order": int(model.order), "claims": at_both_k(model, kind), "warnings": model.warnings()}
+    if args.seeds < 1:
+        raise PaperLibError(f"--seeds must be at least 1, got {args.seeds}")
+    motions = resolve_motions(args.motions)
+    params = dict(alignment=args.alignment, variance_kept=args.variance_kept, k_max=args.k_max, fps=args.fps,
+                  order=args.order)
+    seeds = range(args.seed, args.seed + args.seeds)
+    if not args.json:
+        print(f"judging claims 1-7 on {len(seeds)} k-means seed(s)...", flush=True)
+    judged = claims.judge_seeds([(motions, kind)], seeds, **params)[0]
+    first = judged[0]
+    result = {"motions": list(args.motions), "kind": kind, "seeds": list(seeds),
+              "natural_k": first.k["natural_k"], "natural_k_per_seed": [j.k["natural_k"] for j in judged],
+              "paper_k": first.k["paper_k"], "judged_at": first.k, "order": args.order,
+              "claims": claims.summary(judged), "warnings": list(first.warnings)}
     if args.json:
         print(strict_json(result))
         return
     print(f"{', '.join(args.motions)} as a {kind}: natural k {result['natural_k']}, the paper's k {result['paper_k']}")
     for c in result["claims"]:
         v = c["verdicts"]
-        print(f"claim {c['number']}: paper's k: {v['paper_k']:<14} natural k: {v['natural_k']:<14} {c['statement']}")
+        print(f"claim {c['id']:<3} paper's k: {v['paper_k']:<14} natural k: {v['natural_k']:<14} {c['statement']}")
     for warning in result["warnings"]:
         print(f"warning: {warning}")
 
@@ -270,6 +280,8 @@ def build_parser() -> argparse.ArgumentParser:
     _model_options(p)
     p.add_argument("--kind", choices=["run", "walk"], default=None,
                    help="whose paper k applies (default: from the trials' descriptions, else walk)")
+    p.add_argument("--seeds", type=int, default=5, help="k-means seeds from --seed on; a verdict that differs "
+                                                        "between them is 'unstable' (default 5)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_claims)
 

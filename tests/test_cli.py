@@ -77,16 +77,23 @@ def test_plain_fit_says_when_a_reference_pose_was_left_out():
 ALLOWED = {"holds", "partly", "does not hold", "unstable", "not testable"}
 
 
-def test_claims_json_at_both_k():
-    out = run("claims", "16_35", "--json")
+def test_claims_json_at_both_k_over_seeds():
+    out = run("claims", "16_35", "--json", "--seeds", "2")
     assert out.returncode == 0, out.stderr
     result = strict_json(out.stdout)
     assert result["kind"] == "run" and result["paper_k"] == 25 and result["natural_k"] == 9
-    assert [c["number"] for c in result["claims"]] == list(range(1, 8))
+    assert result["seeds"] == [0, 1] and len(result["natural_k_per_seed"]) == 2
+    assert result["judged_at"] == {"paper_k": 25, "natural_k": 9, "fig10_k": 15}
+    assert [c["id"] for c in result["claims"]] == ["1a", "2a", "3", "4", "5a", "5b", "6", "7"]
+    assert sorted({c["number"] for c in result["claims"]}) == list(range(1, 8))
     for claim in result["claims"]:
-        assert set(claim["verdicts"]) == {"paper_k", "natural_k"} <= set(claim["figures"])
-        assert set(claim["verdicts"].values()) <= ALLOWED
-    assert result["claims"][5]["verdicts"]["natural_k"] == "not testable"  # claim 6 is the walk's
+        assert {"paper_k", "natural_k"} <= set(claim["verdicts"]) == set(claim["figures"]) == set(claim["per_seed"])
+        assert set(claim["verdicts"].values()) <= ALLOWED and claim["headline"] in claim["verdicts"]
+        for key, each in claim["per_seed"].items():  # one verdict per seed, "unstable" when they differ
+            assert len(each) == 2 and claim["verdicts"][key] == (each[0] if each[0] == each[1] else "unstable")
+    by_id = {c["id"]: c for c in result["claims"]}
+    assert by_id["6"]["verdicts"]["natural_k"] == "not testable"  # claim 6 is the walk's
+    assert by_id["5b"]["verdicts"]["paper_k"] == "not testable"  # needs k above 50, beyond k_max
 
 
 def test_order_2_follows_the_walk_round_its_figure_eight():

@@ -91,10 +91,10 @@ def test_synthesize_mp4_is_a_deterministic_h264_video(tmp_path):
 
 
 def test_claims_on_a_motion_without_a_cycle_are_not_testable_not_a_crash(gesture_bvh):
-    out = run("claims", str(gesture_bvh), "--json")
+    out = run("claims", str(gesture_bvh), "--json", "--seeds", "1")
     assert out.returncode == 0, out.stderr
     result = strict_json(out.stdout)
     assert result["kind"] == "walk"  # a path has no description: the walk's k
-    by_number = {c["number"]: c for c in result["claims"]}
-    for n in (4, 5, 7):
-        assert set(by_number[n]["verdicts"].values()) == {"not testable"}
+    by_id = {c["id"]: c for c in result["claims"]}
+    for n in ("3", "4", "5a", "5b", "7"):
+        assert set(by_id[n]["verdicts"].values()) == {"not testable"}

@@ -143,3 +143,23 @@ def test_patch_variance_kept_flattens_the_patches(run, run_model):
     assert flat.with_clusters(12).patch_variance_kept == 0.5
     with pytest.raises(ParameterError, match="patch_variance_kept"):
         pl.MotionModel(patch_variance_kept=0).fit(run)
+
+
+def test_with_params_refits_steps_5_to_7_only(run, run_model):
+    flat = run_model.with_params(patch_variance_kept=0.5)
+    assert flat.pdm_ is run_model.pdm_ and flat.n_clusters_ == run_model.n_clusters_
+    fresh = pl.MotionModel(patch_variance_kept=0.5).fit(run)
+    np.testing.assert_array_equal(flat.csspdm_.means_, fresh.csspdm_.means_)
+    assert [len(p.eigenvalues) for p in flat.csspdm_.patches_] == [len(p.eigenvalues) for p in fresh.csspdm_.patches_]
+    with pytest.raises(ParameterError, match="refit for variance_kept"):
+        run_model.with_params(variance_kept=0.9)
+
+
+def test_the_cost_curves_k_means_centres_start_the_fuzzy_k_means(run_model):
+    from paper_lib.method.csspdm import CSSPDM
+
+    k = run_model.n_clusters_
+    own = CSSPDM(k, n_init=run_model.n_init, random_state=run_model.random_state).fit(run_model.reduced_)
+    np.testing.assert_array_equal(own.centres_, run_model.csspdm_.centres_)  # the same fit, not redone
+    with pytest.raises(ParameterError, match="start must be"):
+        CSSPDM(k).fit(run_model.reduced_, start=np.zeros((k + 1, 2)))

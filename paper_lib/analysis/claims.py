@@ -254,17 +254,14 @@ def dominance(model) -> Claim:
 
 
 def walk_darker(walks: dict, runs: dict) -> Claim:
-    """Claim 2b across trials: ``walks``/``runs`` map trial to fitted model."""
+    """Claim 2b across trials: ``walks``/``runs`` map trial to its mean p_ii (see :func:`dominance`)."""
     if not walks or not runs:
         return not_testable("2b", "needs at least one walk and one run")
-    mw = {t: float(self_transitions(m).mean()) for t, m in walks.items()}
-    mr = {t: float(self_transitions(m).mean()) for t, m in runs.items()}
-    pairs = [mw[w] > mr[r] for w in mw for r in mr]
+    pairs = [walks[w] > runs[r] for w in walks for r in runs]
     verdict = HOLDS if all(pairs) else PARTLY if np.mean(pairs) > 0.5 else FAILS
     return Claim("2b", _statement("2b"), "darker for the walk",
                  f"walk higher in {sum(pairs)} of {len(pairs)} (walk, run) pairs", verdict,
-                 {"mean p_ii, walks": {t: _r(v) for t, v in mw.items()},
-                  "mean p_ii, runs": {t: _r(v) for t, v in mr.items()}})
+                 {"mean p_ii, walks": walks, "mean p_ii, runs": runs})
 
 
 # --- claim 3: self-starting ---------------------------------------------------------------
@@ -284,7 +281,8 @@ class ChainCycle:
 
 
 def chain_cycles(model) -> tuple[ChainCycle, ...]:
-    """Every cycle the first-order chain's argmax paths end on (most starts first)."""
+    """Every cycle the first-order chain's argmax paths end on, most starts first (ties: the
+    longer), so that for an order-1 model the first is the one it plays (``cycle_``)."""
     basins = {}
     for p in model.chain_.paths():
         if p.cycle:
@@ -292,7 +290,7 @@ def chain_cycles(model) -> tuple[ChainCycle, ...]:
     data = model.data_period_.frames if model.data_period_ is not None else float("nan")
     out = [ChainCycle(c, tuple(sorted(s)), model.chain_.cycle_period(c), model.chain_.cycle_period(c) / data)
            for c, s in basins.items()]
-    return tuple(sorted(out, key=lambda c: (-len(c.starts), c.states)))
+    return tuple(sorted(out, key=lambda c: (-len(c.starts), -len(c.states), c.states)))  # the played one first
 
 
 def startup_states(walk, majority=0.5, onset=None) -> tuple[int, ...]:
@@ -538,9 +536,23 @@ def _guarded(number, fn) -> Claim:
         return not_testable(number, str(exc))
 
 
-def judge(model, kind: str) -> dict:
-    """Claims 1a and 2a-7 on one fitted model (one seed): {claim: {k name: Claim}} at every k
-    of :func:`judged_k`. One sweep over k serves claims 4 and 5."""
+@dataclass(frozen=True)
+class Judgement:
+    """Every claim on one model (one seed): ``claims[claim][k name]`` is a :class:`Claim`,
+    ``k`` the k each name stands for, ``sweep`` the model refitted at every k (claims 4 and
+    5), ``elbow`` the cost curve's elbow strength (ks, E) (claim 1a), ``warnings`` the model's
+    own diagnostics."""
+
+    k: dict
+    claims: dict
+    sweep: KSweep
+    elbow: tuple
+    warnings: tuple = ()
+
+
+def judge(model, kind: str) -> Judgement:
+    """Claims 1a and 2a-7 on one fitted model (one seed), at every k of :func:`judged_k`. One
+    sweep over k serves claims 4 and 5."""
     ks = judged_k(model, kind)
     sweep, at = k_sweep(model, keep=set(ks.values()))
 
@@ -563,48 +575,52 @@ def judge(model, kind: str) -> dict:
     out = {"1a": {name: once for name in ks}}
     for number, test in per_k.items():
         out[number] = {name: _guarded(number, lambda k=k, t=test: t(k)) for name, k in ks.items()}
-    return out
+    return Judgement(ks, out, sweep, elbow_strength(model.cost_curve_), tuple(model.warnings()))
 
 
-def across_seeds(judged: list[dict]) -> dict:
-    """One verdict per claim and k from the :func:`judge` results of several seeds: the common
-    verdict, or "unstable" when the seeds disagree. {claim: {k name: (verdict, per-seed verdicts)}}."""
-    out = {}
-    for number in judged[0]:
-        out[number] = {}
-        for name in judged[0][number]:
-            each = [j[number][name].verdict for j in judged]
-            out[number][name] = (each[0] if len(set(each)) == 1 else UNSTABLE, each)
-    return out
-
-
-def _fit_and_judge(motions, kind, params, seed):
+def _fit_and_judge(motions, kind, params, seed) -> Judgement:
     from ..method import MotionModel
 
     return judge(MotionModel(**{**params, "random_state": seed, "n_jobs": 1}).fit(motions), kind)
 
 
-def judge_seeds(motions, kind: str, seeds=SEEDS, n_jobs=None, **params) -> list[dict]:
-    """:func:`judge` on one model of ``motions`` per k-means seed (``MotionModel(**params)``
-    otherwise), the seeds fitted side by side in ``n_jobs`` processes (None: one per core)."""
+def judge_seeds(sets, seeds=SEEDS, n_jobs=None, **params) -> list[list[Judgement]]:
+    """:func:`judge` on one model per (motions, kind) of ``sets`` and per k-means seed
+    (``MotionModel(**params)`` otherwise): one list of judgements per set, in seed order.
+    The fits run side by side in ``n_jobs`` processes (None: one per core)."""
     from joblib import Parallel, delayed
 
     from ..method.clustering import available_cores
 
-    seeds = list(seeds)
+    sets, seeds = list(sets), list(seeds)
     if not seeds:
         raise ParameterError("seeds must name at least one seed")
-    jobs = min(n_jobs or available_cores(), len(seeds))
-    return Parallel(n_jobs=jobs)(delayed(_fit_and_judge)(motions, kind, params, s) for s in seeds)
+    tasks = [(motions, kind, s) for motions, kind in sets for s in seeds]
+    jobs = min(n_jobs or available_cores(), len(tasks))
+    done = Parallel(n_jobs=jobs)(delayed(_fit_and_judge)(m, kind, params, s) for m, kind, s in tasks)
+    return [done[i * len(seeds):(i + 1) * len(seeds)] for i in range(len(sets))]
 
 
-def summary(judged: list[dict]) -> list[dict]:
-    """Plain-JSON claims of several seeds (the first seed's figures): one object per claim with
-    ``number``, ``statement``, ``headline``, ``verdicts`` and ``per_seed`` keyed by k name, and
-    ``figures`` (the first seed's ``ours``, or the reason it is not testable)."""
+def across_seeds(judged: list[Judgement]) -> dict:
+    """One verdict per claim and k name from several seeds' judgements: the common verdict, or
+    "unstable" when the seeds disagree. {claim: {k name: (verdict, per-seed verdicts)}}."""
+    out = {}
+    for number, by_k in judged[0].claims.items():
+        out[number] = {}
+        for name in by_k:
+            each = [j.claims[number][name].verdict for j in judged]
+            out[number][name] = (each[0] if len(set(each)) == 1 else UNSTABLE, each)
+    return out
+
+
+def summary(judged: list[Judgement]) -> list[dict]:
+    """Plain-JSON claims of several seeds: one object per claim (claim 5's halves apart) with
+    ``id`` ("5a"), ``number`` (5), ``part``, ``statement``, ``headline`` (the k name the paper
+    states it at), ``verdicts`` and ``per_seed`` keyed by k name, and ``figures`` (the first
+    seed's numbers, or the reason the claim is not testable)."""
     stable = across_seeds(judged)
     rows = []
-    for number, by_k in judged[0].items():
+    for number, by_k in judged[0].claims.items():
         rows.append({"id": number, "number": int(number[0]), "part": number[1:] or None,
                      "statement": _statement(number), "headline": HEADLINE[number],
                      "verdicts": {name: v for name, (v, _) in stable[number].items()},

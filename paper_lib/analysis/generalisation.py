@@ -1,25 +1,27 @@
-"""Generalisation: the same pipeline on every trial, and one model of several trials (the
-paper's closing suggestion: "by constructing a larger training set which incorporates more
-variation in subject movement a generic statistical model ... can be created")."""
+"""Generalisation: the same pipeline on every registered trial, and one model of several trials
+of one or of several subjects (the paper's closing suggestion: "by constructing a larger
+training set which incorporates more variation in subject movement a generic statistical
+model ... can be created")."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from . import study
-from .sensitivity import first_good_k, outcome, sweep_k
+from .. import paper
+from ..data import load_trial, registry
+from ..method import MotionModel
+from .sensitivity import outcome
 
 
-def trial_outcomes(names, ks=range(5, 41), tolerance: float = 0.05):
-    """Per data set: its outcome at the natural k and, when another k is the first whose
-    period error stays within ``tolerance``, the outcome there too."""
+def trial_outcomes(trials) -> list:
+    """Per trial (default model, its own subject's size): the outcome at our natural k and at
+    the paper's k for its kind."""
     rows = []
-    for name in names:
-        m = study.model(name)
-        rows.append(outcome(m, f"{study.LABELS[name]}, natural k"))
-        good = first_good_k(sweep_k(m, ks), tolerance)
-        if good is not None and good != m.n_clusters_:
-            rows.append(outcome(m.with_clusters(good), f"{study.LABELS[name]}, first k within {tolerance:.0%}"))
+    for t in trials:
+        kind = registry()[t].kind
+        m = MotionModel().fit(load_trial(t))
+        rows.append(outcome(m, f"{t} ({kind}), natural k"))
+        rows.append(outcome(m.with_clusters(paper.NATURAL_K[kind]), f"{t} ({kind}), the paper's k"))
     return rows
 
 
@@ -27,13 +29,17 @@ def trial_outcomes(names, ks=range(5, 41), tolerance: float = 0.05):
 class CombinedModel:
     """A model of several trials against the trials' own models."""
 
+    trials: tuple[str, ...]
     n_frames: int
     n_sequences: int
     transitions_counted: int
-    part_periods: tuple[int, ...]
-    data_period: int
+    size_scale: tuple[float, ...]
+    part_periods: tuple[int | None, ...]
+    natural_k: int
+    data_period: int | None
     cycle_length: int
     cycle_period: float
+    period_error: float
 
     @property
     def none_across_joins(self) -> bool:
@@ -41,9 +47,14 @@ class CombinedModel:
         return self.transitions_counted == self.n_frames - self.n_sequences
 
 
-def combined(name: str, parts) -> CombinedModel:
-    """Data set ``name`` (several trials) against its ``parts`` (one data set per trial)."""
-    m = study.model(name)
-    return CombinedModel(m.training_.n_frames, len(m.training_.lengths), int(m.chain_.counts_.sum()),
-                         tuple(study.model(p).data_period_.frames for p in parts), m.data_period_.frames,
-                         len(m.cycle_), m.cycle_period_frames_)
+def combined(trials, size: str = "auto") -> CombinedModel:
+    """One default model of ``trials`` (several subjects scaled to the first one's standing
+    height: ``size``) against each trial's own model."""
+    motions = [load_trial(t) for t in trials]
+    m = MotionModel(size=size).fit(motions)
+    parts = [MotionModel().fit(x).data_period_ for x in motions]
+    return CombinedModel(tuple(trials), m.training_.n_frames, len(m.training_.lengths), int(m.chain_.counts_.sum()),
+                         tuple(round(float(s), 4) for s in m.training_.size_scale),
+                         tuple(None if p is None else p.frames for p in parts), m.n_clusters_,
+                         None if m.data_period_ is None else m.data_period_.frames, len(m.cycle_),
+                         m.cycle_period_frames_, m.period_error())

@@ -181,3 +181,14 @@ def save_positions(path, positions, body, frame_time):
             header = ",".join(f"{n}_{a}" for n in body.names for a in "xyz")
             np.savetxt(tmp, positions.reshape(len(positions), -1), delimiter=",", header=header, comments="",
                        fmt="%.5f")
+
+
+def key_frames_against_centres(model) -> float:
+    """How far the key frames (means of each cycle cluster's frames) are from the fuzzy
+    k-means centres the paper's "cluster means" could also mean: mean joint distance of the
+    two poses over the cycle, as a fraction of body height."""
+    cycle = list(model.cycle_)
+    if not cycle:
+        return float("nan")
+    means, centres = model.poses(model.key_frames()), model.poses(model.csspdm_.centres_[cycle])
+    return float(np.linalg.norm(means - centres, axis=2).mean() / body_height(model))

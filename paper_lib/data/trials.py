@@ -53,6 +53,11 @@ class Trial:
     def filename(self) -> str:
         return f"{self.trial}.bvh"
 
+    @property
+    def kind(self) -> str:
+        """"run" for a trial described as a run or jog, else "walk" (whose paper k applies)."""
+        return "run" if "run" in self.description else "walk"
+
 
 def registry() -> dict[str, Trial]:
     """All trials of data/trials.tsv, by trial id."""

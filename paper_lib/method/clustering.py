@@ -40,6 +40,9 @@ class CostCurve:
     rule: str
     tol: float
     natural_k: int
+    #: k-means centres at each k (centres[k - 1] is (k, t)): the fuzzy k-means start of a CSSPDM
+    #: at k, the same fit as the one that gave the cost.
+    centres: tuple = ()
 
     @property
     def gains(self) -> np.ndarray:
@@ -78,9 +81,9 @@ def kmeans(B, k: int, n_init: int = 10, random_state: int = 0) -> KMeans:
     return KMeans(n_clusters=k, n_init=n_init, random_state=random_state).fit(B)
 
 
-def _inertias(B, ks, n_init, random_state) -> list[float]:
+def _fits(B, ks, n_init, random_state) -> list[tuple[float, np.ndarray]]:
     with threadpool_limits(1):
-        return [float(kmeans(B, int(k), n_init, random_state).inertia_) for k in ks]
+        return [(float(f.inertia_), f.cluster_centers_) for f in (kmeans(B, int(k), n_init, random_state) for k in ks)]
 
 
 def available_cores() -> int:
@@ -119,12 +122,13 @@ def cost_curve(B, k_max: int = 40, n_init: int = 10, random_state: int = 0, rule
     # A few chunks per worker: few round trips, yet a worker slowed by another process
     # leaves its later chunks to the others.
     chunks = _chunks(ks, 1 if jobs == 1 else 4 * jobs)
-    tasks = (delayed(_inertias)(B, c, n_init, random_state) for c in chunks)
+    tasks = (delayed(_fits)(B, c, n_init, random_state) for c in chunks)
     results = Parallel(n_jobs=jobs, return_as="generator")(tasks)
-    cost = {}
+    fit = {}
     with tqdm(total=k_max, desc="k-means cost curve", disable=not progress, leave=False) as bar:
-        for c, inertias in zip(chunks, results):
-            cost.update(zip(c.tolist(), inertias))
+        for c, fits in zip(chunks, results):
+            fit.update(zip(c.tolist(), fits))
             bar.update(len(c))
-    costs = np.array([cost[k] for k in ks.tolist()])
-    return CostCurve(ks=ks, costs=costs, rule=rule, tol=tol, natural_k=natural_k(ks, costs, rule, tol))
+    costs = np.array([fit[k][0] for k in ks.tolist()])
+    return CostCurve(ks=ks, costs=costs, rule=rule, tol=tol, natural_k=natural_k(ks, costs, rule, tol),
+                     centres=tuple(fit[k][1] for k in ks.tolist()))

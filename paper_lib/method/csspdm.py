@@ -119,7 +119,9 @@ class CSSPDM:
         self.n_init = n_init
         self.random_state = random_state
 
-    def fit(self, B) -> "CSSPDM":
+    def fit(self, B, start=None) -> "CSSPDM":
+        """Fit to reduced data B; ``start``: the k-means centres to begin the fuzzy k-means from,
+        when already computed with this ``n_init`` and ``random_state`` (the cost curve's)."""
         B = as_data_matrix(B, name="B")
         check_range("n_clusters", self.n_clusters, 1, integer=True)
         check_range("fuzziness", self.fuzziness, 1, low_open=True)
@@ -128,7 +130,11 @@ class CSSPDM:
         if self.n_clusters > B.shape[0]:
             raise ParameterError(f"n_clusters={self.n_clusters} is larger than the number of frames ({B.shape[0]})")
         with threadpool_limits(1):  # deterministic whatever the load (see clustering)
-            start = kmeans(B, self.n_clusters, self.n_init, self.random_state).cluster_centers_
+            if start is None:
+                start = kmeans(B, self.n_clusters, self.n_init, self.random_state).cluster_centers_
+            elif np.shape(start) != (self.n_clusters, B.shape[1]):
+                raise ParameterError(f"start must be {self.n_clusters} centres of {B.shape[1]} values; got "
+                                     f"shape {np.shape(start)}")
             self.centres_, self.memberships_, self.n_iter_ = fuzzy_c_means(B, start, self.fuzziness)
         self.labels_ = self.memberships_.argmax(axis=1)
         self.patches_ = tuple(

@@ -32,6 +32,7 @@ SYNTHESIS_MODES = ("cycle", "sample")
 # Fitted by steps 1-4 and shared, read-only, by every refit at another k (with_clusters).
 _STEPS_1_TO_4 = ("motions_", "frame_time_", "velocity_", "training_", "pdm_", "reduced_", "cost_curve_",
                  "data_period_")
+_STEP_5_TO_7_PARAMS = ("n_clusters", "fuzziness", "patch_variance_kept", "order")
 
 
 def _mean_velocity(motions) -> np.ndarray:
@@ -164,8 +165,10 @@ class MotionModel:
 
     def _fit_clusters(self) -> "MotionModel":
         """Steps 5-7 at ``n_clusters_``: patches, Markov chain, cycle and its period."""
+        centres = self.cost_curve_.centres
+        start = centres[self.n_clusters_ - 1] if self.n_clusters_ <= len(centres) else None
         self.csspdm_ = CSSPDM(self.n_clusters_, self.fuzziness, self.bound, self.patch_variance_kept,
-                              n_init=self.n_init, random_state=self.random_state).fit(self.reduced_)
+                              n_init=self.n_init, random_state=self.random_state).fit(self.reduced_, start)
         self.labels_ = self.csspdm_.labels_
         self.chain_ = MarkovChain(self.n_clusters_).fit(self.sequence_labels())
         if self.order == 2:
@@ -177,17 +180,28 @@ class MotionModel:
             self.cycle_period_frames_ = self.chain_.cycle_period(self.cycle_)
         return self
 
-    def with_clusters(self, k: int) -> "MotionModel":
-        """A new model at k clusters: same parameters, steps 1-4 (PDM, cost curve, data period)
-        taken from this fit, steps 5-7 refitted. This model is left as it is."""
+    def with_params(self, **params) -> "MotionModel":
+        """A new model with some of the parameters of steps 5-7 changed (``n_clusters``,
+        ``fuzziness``, ``patch_variance_kept``, ``order``): steps 1-4 (PDM, cost curve, data
+        period) are taken from this fit, steps 5-7 refitted. This model is left as it is."""
         if not hasattr(self, "cost_curve_"):
-            raise ParameterError("with_clusters needs a fitted model: call fit first")
-        check_range("k", k, 1, self.training_.n_frames, integer=True)
-        other = MotionModel(**{**self.get_params(), "n_clusters": int(k)})
+            raise ParameterError("with_params needs a fitted model: call fit first")
+        other_steps = sorted(set(params) - set(_STEP_5_TO_7_PARAMS))
+        if other_steps:
+            raise ParameterError(f"with_params changes only {', '.join(_STEP_5_TO_7_PARAMS)}; refit for "
+                                 f"{', '.join(other_steps)}")
+        other = MotionModel(**{**self.get_params(), **params})
         for name in _STEPS_1_TO_4:
             setattr(other, name, getattr(self, name))
-        other.n_clusters_ = int(k)
+        if other.n_clusters is not None:
+            check_range("n_clusters", other.n_clusters, 1, self.training_.n_frames, integer=True)
+        other.n_clusters_ = self.cost_curve_.natural_k if other.n_clusters is None else int(other.n_clusters)
         return other._fit_clusters()
+
+    def with_clusters(self, k: int) -> "MotionModel":
+        """A new model at k clusters (:meth:`with_params` with ``n_clusters=k``)."""
+        check_range("k", k, 1, integer=True)
+        return self.with_params(n_clusters=int(k))
 
     @property
     def template_(self) -> Motion:

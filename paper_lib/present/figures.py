@@ -309,3 +309,73 @@ def fig_parameter_sweeps(sweeps: dict):
     axes[0, 0].legend(fontsize=8)
     fig.tight_layout()
     return fig
+
+
+VERDICT_COLOURS = {"holds": "#4daf4a", "partly": "#ffd92f", "does not hold": "#e41a1c", "unstable": "#984ea3",
+                   "not testable": "#dddddd"}
+VERDICT_MARKS = {"holds": "✓", "partly": "~", "does not hold": "✗", "unstable": "?", "not testable": ""}
+
+
+def fig_verdict_matrix(matrix, claim_ids, k_names=("paper_k", "natural_k"), headline=None):
+    """Trials x claims, one panel per k name, each cell coloured by its verdict over the seeds;
+    ``headline`` (claim -> k name) outlines the cells of the k each claim is headlined at."""
+    titles = {"paper_k": "at the paper's k (run 25, walk 30)", "natural_k": "at our natural k"}
+    fig, axes = plt.subplots(1, len(k_names), figsize=(4.2 * len(k_names), 0.45 * len(matrix.trials) + 1.8),
+                             squeeze=False)
+    for ax, name in zip(axes[0], k_names):
+        for i, t in enumerate(matrix.trials):
+            for j, c in enumerate(claim_ids):
+                v = matrix.verdict(t, c, name)
+                bold = headline is not None and headline[c] == name
+                ax.add_patch(plt.Rectangle((j, i), 1, 1, facecolor=VERDICT_COLOURS[v], edgecolor="black" if bold else "white",
+                                           lw=1.6 if bold else 1.0))
+                ax.text(j + 0.5, i + 0.5, VERDICT_MARKS[v], ha="center", va="center", fontsize=10)
+        ax.set(xlim=(0, len(claim_ids)), ylim=(len(matrix.trials), 0), title=titles.get(name, name))
+        ax.set_xticks(np.arange(len(claim_ids)) + 0.5, claim_ids)
+        ax.set_yticks(np.arange(len(matrix.trials)) + 0.5, [f"{t} {matrix.kinds[t]}" for t in matrix.trials])
+        ax.tick_params(length=0)
+        for side in ax.spines.values():
+            side.set_visible(False)
+    handles = [plt.Rectangle((0, 0), 1, 1, facecolor=c) for c in VERDICT_COLOURS.values()]
+    fig.legend(handles, [f"{v} {VERDICT_MARKS[v]}" for v in VERDICT_COLOURS], loc="lower center",
+               ncol=len(VERDICT_COLOURS), fontsize=8, frameon=False)
+    fig.suptitle(f"claims by trial over {len(matrix.seeds)} k-means seeds (black outline: the k the paper states "
+                 f"the claim at)", fontsize=9)
+    fig.tight_layout(rect=(0, 0.07, 1, 0.95))
+    return fig
+
+
+def fig_elbow_strength(elbows: dict, paper_k: dict, threshold: float):
+    """Claim 1a's measure: elbow strength E(k) of each trial's cost curve (label -> (ks, E)),
+    the elbow threshold, and the paper's k of each kind (kind -> k)."""
+    fig, ax = plt.subplots(figsize=(7, 3.6))
+    for i, (label, (ks, e)) in enumerate(elbows.items()):
+        ax.plot(ks, e, "o-", ms=3, lw=1, color=f"C{i}", label=label)
+    ax.axhline(threshold, color="black", lw=1, ls="--")
+    ax.axhline(1.0, color="0.6", lw=0.8)
+    for kind, k in paper_k.items():
+        ax.axvline(k, color="0.4", lw=0.8, ls=":")
+        ax.text(k, ax.get_ylim()[1], f" paper's {kind}", rotation=90, va="top", fontsize=7)
+    ax.set(xlabel="k (clusters)", ylabel="slope before k / slope after k",
+           title=f"elbow strength of the cost curves (1: a power law, no elbow; dashed: an elbow, {threshold:g})")
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    return fig
+
+
+def fig_period_curves(sweeps: dict, natural_k: dict, paper_k: dict, tolerance: float):
+    """Claim 4's curve: model/data period ratio against k for each trial (label -> KSweep), its
+    natural k (label -> k, dotted) and the paper's k (label -> k, dashed), the tolerance band."""
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for i, (label, s) in enumerate(sweeps.items()):
+        ax.plot(s.ks, 100 * (s.period_ratio - 1), "o-", ms=2.5, lw=1, color=f"C{i}", label=label)
+        ax.axvline(natural_k[label], color=f"C{i}", lw=0.8, ls=":")
+    for k in sorted(set(paper_k.values())):
+        ax.axvline(k, color="0.3", lw=1.0, ls="--")
+    ax.axhspan(-100 * tolerance, 100 * tolerance, color="0.9", zorder=0)
+    ax.set(xlabel="k (clusters)", ylabel="model period - data period (%)", ylim=(-100, 100),
+           title="period error against k (dotted: natural k, dashed: the paper's k, grey: within "
+                 f"{tolerance:.0%})")
+    ax.legend(fontsize=7, ncol=2)
+    fig.tight_layout()
+    return fig

@@ -17,14 +17,14 @@ def table(rows, headers=("item", "paper", "ours", "why they differ")) -> str:
     return "\n".join(lines)
 
 
-def _fmt(x, spec):
+def fmt(x, spec):
     return format(x, spec) if np.isfinite(x) else "n/a"
 
 
 def outcomes_table(rows) -> str:
     """Sensitivity outcomes (:class:`paper_lib.analysis.sensitivity.Outcome`) as Markdown."""
-    return table([(r.setting, r.n_modes, r.natural_k, r.k, r.cycle_length, _fmt(r.data_period, ".0f"),
-                   _fmt(r.cycle_period, ".1f"), _fmt(r.period_error, "+.1%")) for r in rows], OUTCOME_HEADERS)
+    return table([(r.setting, r.n_modes, r.natural_k, r.k, r.cycle_length, fmt(r.data_period, ".0f"),
+                   fmt(r.cycle_period, ".1f"), fmt(r.period_error, "+.1%")) for r in rows], OUTCOME_HEADERS)
 
 
 ORDER_HEADERS = ("k", "order-1 cycle", "order-1 period error", "order-2 cycle",
@@ -33,6 +33,43 @@ ORDER_HEADERS = ("k", "order-1 cycle", "order-1 period error", "order-2 cycle",
 
 def order_table(rows) -> str:
     """First- against second-order chains (:class:`paper_lib.analysis.sensitivity.OrderComparison`)."""
-    return table([(r.k, r.order1_cycle, _fmt(r.order1_error, "+.1%"), f"{r.order2_cycle} ({r.order2_distinct} distinct)",
-                   _fmt(r.order2_error_order1_dwell, "+.1%"), _fmt(r.order2_error_context_dwell, "+.1%"))
+    return table([(r.k, r.order1_cycle, fmt(r.order1_error, "+.1%"), f"{r.order2_cycle} ({r.order2_distinct} distinct)",
+                   fmt(r.order2_error_order1_dwell, "+.1%"), fmt(r.order2_error_context_dwell, "+.1%"))
                   for r in rows], ORDER_HEADERS)
+
+
+def protocol_table(rules) -> str:
+    """The written claims protocol (:data:`paper_lib.analysis.claims.PROTOCOL`) as Markdown."""
+    names = {"paper_k": "the paper's k", "natural_k": "our natural k"}
+    return table([(r.claim, r.paper, r.measure, r.threshold, f"both; headline at {names[r.headline]}")
+                  for r in rules], ("claim", "the paper says", "measure", "threshold", "judged at"))
+
+
+def verdict_table(matrix, claim_ids, k_names=("paper_k", "natural_k")) -> str:
+    """Trials x claims: "verdict at the paper's k / verdict at our natural k" per cell."""
+    rows = []
+    for t in matrix.trials:
+        rows.append([f"{t} ({matrix.kinds[t]})"] + [" / ".join(matrix.verdict(t, c, n) for n in k_names)
+                                                     for c in claim_ids])
+    return table(rows, ("trial (paper's k / natural k)",) + tuple(claim_ids))
+
+
+def tally_table(matrix, claim_ids, headline, statements, cross=None) -> str:
+    """Per claim: "holds on N of M trials" at each k (M: trials where it is testable), with the
+    partly / does not hold / unstable counts, the headline k first; ``cross`` (from
+    ``Matrix.cross_trial()``) adds the claims that compare trials, with their verdict."""
+    names = {"paper_k": "paper's k", "natural_k": "natural k"}
+    rows = []
+    for c in sorted(set(claim_ids) | set(cross or ())):
+        order = [headline[c]] + [n for n in names if n != headline[c]]
+        cells = []
+        for n in order:
+            if c in (cross or {}):
+                got = cross[c].get(n)
+                cells.append(f"{names[n]}: {got[0]} ({got[2].ours})" if got else f"{names[n]}: -")
+                continue
+            t = matrix.tally(c, n)
+            cells.append(f"{names[n]}: holds on {t['holds']} of {t['tested']}" + (
+                f" (partly {t['partly']}, not {t['does not hold']}, unstable {t['unstable']})" if t["tested"] else ""))
+        rows.append([c, statements[c], *cells])
+    return table(rows, ("claim", "the paper says", "headline", "the other k"))
