@@ -145,9 +145,15 @@ def _synthesize(args):
     print(out)
 
 
+def _settings(path) -> dict:
+    """A notebook's ``paper_lib`` metadata: ``requires`` (modules of optional extras) and
+    ``long`` (true for a notebook that takes much longer than the others: started first)."""
+    return json.loads(Path(path).read_text()).get("metadata", {}).get("paper_lib", {})
+
+
 def _requirements(path) -> list[str]:
     """Modules a notebook declares in its metadata ``paper_lib.requires`` (optional extras)."""
-    return json.loads(Path(path).read_text()).get("metadata", {}).get("paper_lib", {}).get("requires", [])
+    return _settings(path).get("requires", [])
 
 
 def missing_requirements(path) -> list[str]:
@@ -225,9 +231,11 @@ def _figures(args):
     kernel_dir = tempfile.mkdtemp(prefix="paper_lib_kernels_")
     print(f"executing {len(paths)} notebooks, {jobs} at a time")
     with ProcessPoolExecutor(max_workers=jobs) as pool:
-        # The beyond-the-paper notebooks (the last) are the longest: start them first, but the
-        # optional ones (which declare extra requirements) after the rest.
-        order = sorted(paths, key=lambda p: (bool(_requirements(p)), -paths.index(p)))
+        # The long ones first, then the beyond-the-paper notebooks (the last, longer than the
+        # rest); the optional ones (which declare extra requirements) after all others.
+        settings = {p: _settings(p) for p in paths}
+        order = sorted(paths, key=lambda p: (bool(settings[p].get("requires")), not settings[p].get("long"),
+                                             -paths.index(p)))
         futures = {pool.submit(execute_notebook, p, args.timeout, kernel_dir): p for p in order}
         failed = []
         for i, future in enumerate(as_completed(futures), 1):

@@ -6,10 +6,17 @@ ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text()
 
 
-def test_readme_claims_table_is_the_claims_notebook_output():
+def _markdown_output(nb, call):
+    """The Markdown output of the one code cell of ``nb`` that calls ``call``."""
+    (cell,) = [c for c in nb["cells"] if c["cell_type"] == "code" and call in "".join(c["source"])]
+    (out,) = [o for o in cell["outputs"] if "text/markdown" in o.get("data", {})]
+    return "".join(out["data"]["text/markdown"]).strip()
+
+
+def test_readme_claims_tables_are_the_claims_notebook_output():
     nb = json.loads((ROOT / "notebooks" / "08_claims.ipynb").read_text())
-    table = "".join(nb["cells"][-1]["outputs"][0]["data"]["text/markdown"]).strip()
-    assert table in README
+    for call in ("tables.protocol_table(", "tables.tally_table(", "tables.verdict_table("):
+        assert _markdown_output(nb, call) in README, call
 
 
 def test_gallery_shows_every_figure():

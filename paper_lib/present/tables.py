@@ -69,7 +69,8 @@ def tally_table(matrix, claim_ids, headline, statements, cross=None) -> str:
                 cells.append(f"{names[n]}: {got[0]} ({got[2].ours})" if got else f"{names[n]}: -")
                 continue
             t = matrix.tally(c, n)
-            cells.append(f"{names[n]}: holds on {t['holds']} of {t['tested']}" + (
-                f" (partly {t['partly']}, not {t['does not hold']}, unstable {t['unstable']})" if t["tested"] else ""))
+            cells.append(f"{names[n]}: holds on {t['holds']} of {t['tested']} (partly {t['partly']}, not "
+                         f"{t['does not hold']}, unstable {t['unstable']})" if t["tested"]
+                         else f"{names[n]}: not testable on any trial")
         rows.append([c, statements[c], *cells])
     return table(rows, ("claim", "the paper says", "headline", "the other k"))
