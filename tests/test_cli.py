@@ -83,7 +83,7 @@ def test_claims_json_at_both_k_over_seeds():
     result = strict_json(out.stdout)
     assert result["kind"] == "run" and result["paper_k"] == 25 and result["natural_k"] == 9
     assert result["seeds"] == [0, 1] and len(result["natural_k_per_seed"]) == 2
-    assert result["judged_at"] == {"paper_k": 25, "natural_k": 9, "fig10_k": 15}
+    assert result["judged_at"] == {"paper_k": 25, "natural_k": 9, "figure_10_k": 15}
     assert [c["id"] for c in result["claims"]] == ["1a", "2a", "3", "4", "5a", "5b", "6", "7"]
     assert sorted({c["number"] for c in result["claims"]}) == list(range(1, 8))
     for claim in result["claims"]:

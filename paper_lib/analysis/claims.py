@@ -524,7 +524,7 @@ def judged_k(model, kind: str) -> dict:
         raise ParameterError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
     ks = {"paper_k": paper.NATURAL_K[kind], "natural_k": int(model.cost_curve_.natural_k)}
     if kind == "run":
-        ks["fig10_k"] = paper.RUN_K_FIG10
+        ks["figure_10_k"] = paper.RUN_K_FIG10
     return ks
 
 
