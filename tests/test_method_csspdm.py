@@ -41,3 +41,13 @@ def test_fuzzy_c_means_finds_two_separated_blobs():
 def test_bad_parameters_raise_clear_errors(make, message):
     with pytest.raises(ParameterError, match=message):
         make(loop()[:, :2])
+
+
+@pytest.mark.parametrize("t", [1, 2, 4, 7, 8, 9, 16, 23, 130])
+def test_squared_distances_have_the_bits_of_numpys_sum(t):
+    # the fuzzy k-means must give the same clusters, bit for bit, as when it summed with numpy
+    from paper_lib.method.csspdm import squared_distances
+
+    rng = np.random.default_rng(t)
+    B, C = rng.normal(size=(50, t)) * rng.uniform(0.1, 10, t), rng.normal(size=(7, t))
+    np.testing.assert_array_equal(squared_distances(B, C), ((B[:, None, :] - C[None]) ** 2).sum(axis=2))

@@ -558,7 +558,8 @@ def judge(model, kind: str) -> Judgement:
 
     def model_at(k):
         if k not in at:
-            raise ParameterError(f"k = {k} is more than the {model.training_.n_frames} frames allow")
+            raise ParameterError(f"k = {k} is outside the sweep (k = {sweep.ks[0]}..{sweep.ks[-1]}: k_max and the "
+                                 f"{model.training_.n_frames} frames allow no more)")
         return at[k]
 
     per_k = {

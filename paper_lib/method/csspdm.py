@@ -22,6 +22,38 @@ from ..errors import ParameterError
 from .._validation import as_data_matrix, check_range
 
 
+def _pairwise_sum(a, start: int = 0, n: int | None = None) -> np.ndarray:
+    """a[start:start + n].sum(axis=0) added in the order in which numpy's ``sum`` adds the
+    numbers of one contiguous row (pairwise, in blocks of 8: numpy's ``pairwise_sum``), so that
+    the result has the same bits as summing them laid out along the last axis, while each step
+    is one whole-array add."""
+    n = len(a) if n is None else n
+    if n < 8:
+        out = a[start].copy()
+        for i in range(start + 1, start + n):
+            out += a[i]
+        return out
+    if n <= 128:
+        r = [a[start + j].copy() for j in range(8)]
+        whole = n - n % 8
+        for i in range(start + 8, start + whole, 8):
+            for j in range(8):
+                r[j] += a[i + j]
+        out = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]))
+        for i in range(start + whole, start + n):
+            out += a[i]
+        return out
+    half = n // 2
+    half -= half % 8
+    return _pairwise_sum(a, start, half) + _pairwise_sum(a, start + half, n - half)
+
+
+def squared_distances(B, centres) -> np.ndarray:
+    """|B_i - c_j|^2 (n, k), bit for bit ``((B[:, None] - centres[None]) ** 2).sum(axis=2)``
+    (tested) but summed one coordinate at a time: several times faster for few coordinates."""
+    return _pairwise_sum((np.asarray(B).T[:, :, None] - np.asarray(centres).T[:, None, :]) ** 2)
+
+
 def fuzzy_c_means(B, centres, m: float = 2.0, max_iter: int = 300, tol: float = 1e-7):
     """Fuzzy c-means from initial centres. Returns (centres, memberships (n, k), iterations).
 
@@ -30,7 +62,7 @@ def fuzzy_c_means(B, centres, m: float = 2.0, max_iter: int = 300, tol: float = 
     centres = np.array(centres, dtype=float)
     power = 2.0 / (m - 1.0)
     for it in range(1, max_iter + 1):
-        d2 = ((B[:, None, :] - centres[None]) ** 2).sum(axis=2)
+        d2 = squared_distances(B, centres)
         d2 = np.maximum(d2, 1e-300)  # a frame on a centre gets (almost) full membership
         inv = d2 ** (-power / 2)
         U = inv / inv.sum(axis=1, keepdims=True)
