@@ -130,8 +130,9 @@ def test_claim_3_without_a_stride_cycle_or_a_period():
 # --- claim 4: is the natural k singled out? ------------------------------------------------
 
 def sweep(ratio, cv=None):
+    """A sweep over k = 2, 3, ... with the given model/data period ratios."""
     ks = np.arange(2, 2 + len(ratio))
-    return claims.KSweep(ks, np.asarray(ratio, dtype=float),
+    return claims.KSweep(ks, np.asarray(ratio, dtype=float) - 1,
                          np.zeros(len(ks)) if cv is None else np.asarray(cv, dtype=float), np.full(len(ks), 4))
 
 

@@ -100,3 +100,11 @@ def test_second_order_chain_counts_within_sequences():
 def test_bad_label_sequences(n_states, sequences, message):
     with pytest.raises(ParameterError, match=message):
         MarkovChain(n_states).fit(sequences)
+
+
+def test_cycles_lists_every_cycle_with_the_starts_that_end_on_it():
+    # a 3-cycle 0-1-2, a 2-cycle 3-4 that 5 runs into
+    labels = [np.array([0, 1, 2] * 4), np.array([5, 3, 4, 3, 4, 3, 4])]
+    chain = MarkovChain(6).fit(labels)
+    assert chain.cycles() == {(0, 1, 2): (0, 1, 2), (3, 4): (3, 4, 5)}
+    assert chain.dominant_cycle() == (0, 1, 2)  # as many starts: the longer

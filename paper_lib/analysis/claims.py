@@ -283,13 +283,9 @@ class ChainCycle:
 def chain_cycles(model) -> tuple[ChainCycle, ...]:
     """Every cycle the first-order chain's argmax paths end on, most starts first (ties: the
     longer), so that for an order-1 model the first is the one it plays (``cycle_``)."""
-    basins = {}
-    for p in model.chain_.paths():
-        if p.cycle:
-            basins.setdefault(canonical_cycle(p.cycle), []).append(p.start)
     data = model.data_period_.frames if model.data_period_ is not None else float("nan")
     out = [ChainCycle(c, tuple(sorted(s)), model.chain_.cycle_period(c), model.chain_.cycle_period(c) / data)
-           for c, s in basins.items()]
+           for c, s in model.chain_.cycles().items()]
     return tuple(sorted(out, key=lambda c: (-len(c.starts), -len(c.states), c.states)))  # the played one first
 
 
@@ -345,12 +341,17 @@ def key_frame_spacing(model) -> float:
 
 @dataclass(frozen=True)
 class KSweep:
-    """A model refitted at every k: its period ratio to the data's and key-frame spacing."""
+    """A model refitted at every k: its period error, cycle length and key-frame spacing."""
 
     ks: np.ndarray
-    period_ratio: np.ndarray  # NaN where the chain has no cycle (or the motion no period)
+    period_error: np.ndarray  # NaN where the chain has no cycle (or the motion no period)
     spacing_cv: np.ndarray
     cycle_length: np.ndarray
+
+    @property
+    def period_ratio(self) -> np.ndarray:
+        """Model period / data period."""
+        return 1 + self.period_error
 
 
 def sweep_range(model) -> range:
@@ -362,21 +363,21 @@ def k_sweep(model, ks=None, keep=()) -> tuple[KSweep, dict]:
     """The model refitted at every k of ``ks`` (default :func:`sweep_range`): the sweep, and
     the refitted models at the k listed in ``keep``."""
     ks = list(sweep_range(model) if ks is None else ks)
-    ratio, cv, length, kept = [], [], [], {}
+    error, cv, length, kept = [], [], [], {}
     for k in ks:
         m = model if k == model.n_clusters_ else model.with_clusters(k)
-        ratio.append(1 + m.period_error() if m.cycle_ else float("nan"))
+        error.append(m.period_error() if m.cycle_ else float("nan"))
         cv.append(key_frame_spacing(m))
         length.append(len(m.cycle_))
         if k in keep:
             kept[k] = m
-    return KSweep(np.array(ks), np.array(ratio, dtype=float), np.array(cv), np.array(length)), kept
+    return KSweep(np.array(ks), np.array(error, dtype=float), np.array(cv), np.array(length)), kept
 
 
 def k_enter(sweep: KSweep, tolerance: float = PERIOD_TOLERANCE):
     """The smallest k from which the period stays within ``tolerance`` to the sweep's end
     (a k without a cycle breaks it); None when the last k is out."""
-    ok = np.abs(sweep.period_ratio - 1) <= tolerance  # NaN compares False
+    ok = np.abs(sweep.period_error) <= tolerance  # NaN compares False
     if not ok[-1]:
         return None
     bad = np.flatnonzero(~ok)
@@ -389,16 +390,16 @@ def period_at(model, sweep: KSweep, k: int) -> Claim:
         return not_testable("4", _missing(model, cycle=False))
     if k not in sweep.ks:
         return not_testable("4", f"k = {k} is outside the sweep (k = {sweep.ks[0]}..{sweep.ks[-1]})")
-    r = sweep.period_ratio[sweep.ks == k][0]
-    if not np.isfinite(r):
+    e = sweep.period_error[sweep.ks == k][0]
+    if not np.isfinite(e):
         return not_testable("4", f"the chain at k = {k} has no cycle")
-    within = abs(r - 1) <= PERIOD_TOLERANCE
+    within = abs(e) <= PERIOD_TOLERANCE
     enter = k_enter(sweep)
     singled = enter is not None and abs(enter - k) <= K_TOLERANCE * k
     verdict = (HOLDS if singled else PARTLY) if within else FAILS
-    return Claim("4", _statement("4"), "equal", f"period error {r - 1:+.1%} at k = {k}; within "
+    return Claim("4", _statement("4"), "equal", f"period error {e:+.1%} at k = {k}; within "
                  f"{PERIOD_TOLERANCE:.0%} from k = {enter} on", verdict,
-                 {"period error": _r(r - 1), "k_enter": enter, "data period (frames)": int(model.data_period_.frames)})
+                 {"period error": _r(e), "k_enter": enter, "data period (frames)": int(model.data_period_.frames)})
 
 
 def uneven_spacing(model, sweep: KSweep, k: int) -> Claim:

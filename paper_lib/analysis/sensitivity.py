@@ -1,5 +1,6 @@
 """Sensitivity studies: how the results move with the choices the paper leaves open
-(variance kept, alignment, frame rate, seeds, k), and first- against second-order chains.
+(variance kept, alignment, frame rate, seeds), and first- against second-order chains; the sweep
+over k is :func:`paper_lib.analysis.claims.k_sweep`, which the claims use too.
 
 Each study returns a list of :class:`Outcome` rows, one per setting;
 :func:`paper_lib.present.tables.outcomes_table` turns them into Markdown and
@@ -10,9 +11,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-import numpy as np
-
-from .. import paper
 from ..method import MotionModel
 from ..method.markov import SecondOrderChain
 
@@ -39,28 +37,6 @@ def outcome(model: MotionModel, setting: str) -> Outcome:
 def sweep(motions, parameter: str, values, **base) -> list[Outcome]:
     """Fit once per value of one MotionModel parameter, the others at ``base`` (defaults)."""
     return [outcome(MotionModel(**{**base, parameter: v}).fit(motions), f"{parameter}={v}") for v in values]
-
-
-def sweep_k(model: MotionModel, ks) -> list[Outcome]:
-    """Refit steps 5-7 at every k, keeping the model's PDM (steps 1-4)."""
-    return [outcome(model.with_clusters(int(k)), f"k={k}") for k in ks]
-
-
-def first_good_k(rows, tolerance: float = 0.05):
-    """The smallest k whose period error is within ``tolerance``, and stays so for the next two k."""
-    errs = np.array([abs(r.period_error) for r in rows])
-    ok = np.isfinite(errs) & (errs <= tolerance)
-    for i in range(len(rows) - 2):
-        if ok[i:i + 3].all():
-            return rows[i].k
-    return None
-
-
-def largest_period_ratio_beyond(rows, factor: float = paper.MULTIPLE_PERIOD_FACTOR) -> float | None:
-    """The largest model/data period ratio among rows with k > ``factor`` x the natural k
-    (the paper's "multiples of the period"); None when the sweep holds no such k."""
-    ratios = [1 + r.period_error for r in rows if r.k > factor * r.natural_k and np.isfinite(r.period_error)]
-    return max(ratios) if ratios else None
 
 
 @dataclass(frozen=True)

@@ -152,6 +152,15 @@ class MarkovChain:
             starts = np.flatnonzero(self.occupancy_ > 0)
         return [self.highest_probability_path(int(s)) for s in starts]
 
+    def cycles(self) -> dict:
+        """Every cycle the paths from the occupied states end on, written from its lowest state,
+        with the starts whose paths end on it: {cycle: starts}."""
+        basins = {}
+        for p in self.paths():
+            if p.cycle:
+                basins.setdefault(canonical_cycle(p.cycle), []).append(p.start)
+        return {c: tuple(s) for c, s in basins.items()}
+
     def dominant_cycle(self) -> tuple[int, ...]:
         """The cycle most occupied states lead to (ties: the longer cycle), written from the
         state of the lowest id. Empty when every path ends in a dead end."""

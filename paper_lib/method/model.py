@@ -22,7 +22,7 @@ from ..data.bvh import Motion
 from ..errors import ParameterError
 from .clustering import cost_curve
 from .csspdm import CSSPDM
-from .markov import MarkovChain, SecondOrderChain, canonical_cycle, runs
+from .markov import MarkovChain, SecondOrderChain, runs
 from .pdm import LinearPDM
 from .periods import data_period, gait_onset, min_period_frames
 from .playback import KINDS, bone_length_error, through_keys
@@ -357,7 +357,7 @@ class MotionModel:
         if covered < self.n_clusters_ / 2:
             out.append(f"the cycle covers {covered} of the {self.n_clusters_} clusters: much of the motion is "
                        f"off it; try order 2, or look at the start-up and the chain's other cycles")
-        cycles = {canonical_cycle(p.cycle) for p in self.chain_.paths() if p.cycle}
+        cycles = self.chain_.cycles()
         if self.order == 1 and len(cycles) > 1:
             out.append(f"the chain has {len(cycles)} cycles ({', '.join(str(list(c)) for c in sorted(cycles))}); "
                        f"the model plays the one most starts lead to; try order 2 or another k")

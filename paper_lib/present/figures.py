@@ -268,17 +268,16 @@ def fig_travelling(poses, body, title=""):
     return _strip_figure([(title, render_strip(poses, body, travel=True, width_per_slot=110), [""] * 1)])
 
 
-def fig_period_error_vs_k(sweeps: dict, paper_k: dict):
-    """Period error and cycle length against k (outcomes from ``sensitivity.sweep_k``)."""
+def fig_period_error_vs_k(sweeps: dict, natural_k: dict, paper_k: dict):
+    """Period error and cycle length against k (label -> :class:`~paper_lib.analysis.claims.KSweep`),
+    with each label's natural k (and twice it) and the paper's k where it has one."""
     fig, (a, b) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
-    for i, (label, rows) in enumerate(sweeps.items()):
-        ks = [r.k for r in rows]
-        a.plot(ks, [100 * r.period_error for r in rows], "o-", ms=3, color=f"C{i}", label=label)
-        b.plot(ks, [r.cycle_length for r in rows], "o-", ms=3, color=f"C{i}")
-        natural = rows[0].natural_k
+    for i, (label, s) in enumerate(sweeps.items()):
+        a.plot(s.ks, 100 * s.period_error, "o-", ms=3, color=f"C{i}", label=label)
+        b.plot(s.ks, s.cycle_length, "o-", ms=3, color=f"C{i}")
         for ax in (a, b):
-            ax.axvline(natural, color=f"C{i}", lw=0.8, ls=":")
-            ax.axvline(2 * natural, color=f"C{i}", lw=0.8, ls="-.")
+            ax.axvline(natural_k[label], color=f"C{i}", lw=0.8, ls=":")
+            ax.axvline(2 * natural_k[label], color=f"C{i}", lw=0.8, ls="-.")
         if label in paper_k:
             a.axvline(paper_k[label], color=f"C{i}", lw=1.0, ls="--")
     a.axhspan(-10, 10, color="0.9", zorder=0)
@@ -368,7 +367,7 @@ def fig_period_curves(sweeps: dict, natural_k: dict, paper_k: dict, tolerance: f
     natural k (label -> k, dotted) and the paper's k (label -> k, dashed), the tolerance band."""
     fig, ax = plt.subplots(figsize=(7, 4))
     for i, (label, s) in enumerate(sweeps.items()):
-        ax.plot(s.ks, 100 * (s.period_ratio - 1), "o-", ms=2.5, lw=1, color=f"C{i}", label=label)
+        ax.plot(s.ks, 100 * s.period_error, "o-", ms=2.5, lw=1, color=f"C{i}", label=label)
         ax.axvline(natural_k[label], color=f"C{i}", lw=0.8, ls=":")
     for k in sorted(set(paper_k.values())):
         ax.axvline(k, color="0.3", lw=1.0, ls="--")
