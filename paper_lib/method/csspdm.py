@@ -48,10 +48,15 @@ def _pairwise_sum(a, start: int = 0, n: int | None = None) -> np.ndarray:
     return _pairwise_sum(a, start, half) + _pairwise_sum(a, start + half, n - half)
 
 
-def squared_distances(B, centres) -> np.ndarray:
+def squared_distances(B, centres, work=None) -> np.ndarray:
     """|B_i - c_j|^2 (n, k), bit for bit ``((B[:, None] - centres[None]) ** 2).sum(axis=2)``
-    (tested) but summed one coordinate at a time: several times faster for few coordinates."""
-    return _pairwise_sum((np.asarray(B).T[:, :, None] - np.asarray(centres).T[:, None, :]) ** 2)
+    (tested) but summed one coordinate at a time: several times faster for few coordinates.
+    ``work``: a (t, n, k) array to compute in (a loop's own, to save allocating one per call)."""
+    B, centres = np.asarray(B, dtype=float), np.asarray(centres, dtype=float)
+    work = np.empty((B.shape[1], len(B), len(centres))) if work is None else work
+    np.subtract(B.T[:, :, None], centres.T[:, None, :], out=work)
+    np.multiply(work, work, out=work)
+    return _pairwise_sum(work)
 
 
 def fuzzy_c_means(B, centres, m: float = 2.0, max_iter: int = 300, tol: float = 1e-7):
@@ -61,8 +66,10 @@ def fuzzy_c_means(B, centres, m: float = 2.0, max_iter: int = 300, tol: float = 
     """
     centres = np.array(centres, dtype=float)
     power = 2.0 / (m - 1.0)
+    Bc = np.ascontiguousarray(B, dtype=float)
+    work = np.empty((Bc.shape[1], len(Bc), len(centres)))
     for it in range(1, max_iter + 1):
-        d2 = squared_distances(B, centres)
+        d2 = squared_distances(Bc, centres, work)
         d2 = np.maximum(d2, 1e-300)  # a frame on a centre gets (almost) full membership
         inv = d2 ** (-power / 2)
         U = inv / inv.sum(axis=1, keepdims=True)
