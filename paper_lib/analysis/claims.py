@@ -397,8 +397,9 @@ def period_at(model, sweep: KSweep, k: int) -> Claim:
     enter = k_enter(sweep)
     singled = enter is not None and abs(enter - k) <= K_TOLERANCE * k
     verdict = (HOLDS if singled else PARTLY) if within else FAILS
-    return Claim("4", _statement("4"), "equal", f"period error {e:+.1%} at k = {k}; within "
-                 f"{PERIOD_TOLERANCE:.0%} from k = {enter} on", verdict,
+    stays = (f"within {PERIOD_TOLERANCE:.0%} from k = {enter} on" if enter is not None else
+             f"not within {PERIOD_TOLERANCE:.0%} at the sweep's end (k = {sweep.ks[-1]})")
+    return Claim("4", _statement("4"), "equal", f"period error {e:+.1%} at k = {k}; {stays}", verdict,
                  {"period error": _r(e), "k_enter": enter, "data period (frames)": int(model.data_period_.frames)})
 
 
