@@ -70,6 +70,7 @@ class Rule:
     measure: str
     threshold: str
     headline: str  # "paper_k" or "natural_k": where the paper states the claim
+    once: bool = False  # judged once, not per k: the claim is about the natural k itself
 
 
 PROTOCOL = (
@@ -78,10 +79,10 @@ PROTOCOL = (
          f"[1, {ELBOW_WINDOW:.2f}], k = 4..{int(40 / ELBOW_WINDOW)}; calibration: the tolerances of the gain rule "
          "that give the paper's k",
          f"holds: an elbow (E >= {ELBOW_RATIO:g}) within {K_TOLERANCE:.0%} of the paper's k; partly: no elbow "
-         "anywhere (the k is a tolerance choice); does not hold: an elbow elsewhere", "natural_k"),
+         "anywhere (the k is a tolerance choice); does not hold: an elbow elsewhere", "natural_k", once=True),
     Rule("1b", "the walk needs more clusters than the run (its start-up)",
          "natural k of every walk against every run (our rule)",
-         "holds: every walk above every run; partly: the walks' mean above the runs'", "natural_k"),
+         "holds: every walk above every run; partly: the walks' mean above the runs'", "natural_k", once=True),
     Rule("2a", "the transition matrix is diagonal-dominant",
          "p_ii of the occupied states that are left at least once",
          f"holds: every p_ii > {DOMINANT:g}; partly: their mean > {DOMINANT:g}", "paper_k"),
@@ -116,6 +117,7 @@ PROTOCOL = (
          f"holds: projection lowers both by >= {REDUCTION:.0%}; partly: one; does not hold: neither", "paper_k"),
 )
 HEADLINE = {r.claim: r.headline for r in PROTOCOL}
+ONCE = {r.claim for r in PROTOCOL if r.once}
 
 
 @dataclass(frozen=True)

@@ -41,8 +41,10 @@ def order_table(rows) -> str:
 def protocol_table(rules) -> str:
     """The written claims protocol (:data:`paper_lib.analysis.claims.PROTOCOL`) as Markdown."""
     names = {"paper_k": "the paper's k", "natural_k": "our natural k"}
-    return table([(r.claim, r.paper, r.measure, r.threshold, f"both; headline at {names[r.headline]}")
-                  for r in rules], ("claim", "the paper says", "measure", "threshold", "judged at"))
+    return table([(r.claim, r.paper, r.measure, r.threshold,
+                   "once (the claim is about the natural k itself)" if r.once else
+                   f"both; headline at {names[r.headline]}") for r in rules],
+                 ("claim", "the paper says", "measure", "threshold", "judged at"))
 
 
 def verdict_table(matrix, claim_ids, k_names=("paper_k", "natural_k")) -> str:
@@ -54,16 +56,20 @@ def verdict_table(matrix, claim_ids, k_names=("paper_k", "natural_k")) -> str:
     return table(rows, ("trial (paper's k / natural k)",) + tuple(claim_ids))
 
 
-def tally_table(matrix, claim_ids, headline, statements, cross=None) -> str:
+def tally_table(matrix, claim_ids, headline, statements, cross=None, once=()) -> str:
     """Per claim: "holds on N of M trials" at each k (M: trials where it is testable), with the
-    partly / does not hold / unstable counts, the headline k first; ``cross`` (from
-    ``Matrix.cross_trial()``) adds the claims that compare trials, with their verdict."""
+    partly / does not hold / unstable counts, the headline k first (the claims in ``once``, judged
+    once, at it only); ``cross`` (from ``Matrix.cross_trial()``) adds the claims that compare
+    trials, with their verdict."""
     names = {"paper_k": "paper's k", "natural_k": "natural k"}
     rows = []
     for c in sorted(set(claim_ids) | set(cross or ())):
         order = [headline[c]] + [n for n in names if n != headline[c]]
         cells = []
         for n in order:
+            if c in once and n != headline[c]:
+                cells.append("judged once")
+                continue
             if c in (cross or {}):
                 got = cross[c].get(n)
                 cells.append(f"{names[n]}: {got[0]} ({got[2].ours})" if got else f"{names[n]}: -")
