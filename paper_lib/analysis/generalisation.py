@@ -10,6 +10,7 @@ from dataclasses import dataclass
 from .. import paper
 from ..data import load_trial, registry
 from ..method import MotionModel
+from . import study
 from .sensitivity import outcome
 
 
@@ -19,7 +20,7 @@ def trial_outcomes(trials) -> list:
     rows = []
     for t in trials:
         kind = registry()[t].kind
-        m = MotionModel().fit(load_trial(t))
+        m = study.model(t)
         rows.append(outcome(m, f"{t} ({kind}), natural k"))
         rows.append(outcome(m.with_clusters(paper.NATURAL_K[kind]), f"{t} ({kind}), the paper's k"))
     return rows
@@ -50,9 +51,8 @@ class CombinedModel:
 def combined(trials, size: str = "auto") -> CombinedModel:
     """One default model of ``trials`` (several subjects scaled to the first one's standing
     height: ``size``) against each trial's own model."""
-    motions = [load_trial(t) for t in trials]
-    m = MotionModel(size=size).fit(motions)
-    parts = [MotionModel().fit(x).data_period_ for x in motions]
+    m = MotionModel(size=size).fit([load_trial(t) for t in trials])
+    parts = [study.model(t).data_period_ for t in trials]
     return CombinedModel(tuple(trials), m.training_.n_frames, len(m.training_.lengths), int(m.chain_.counts_.sum()),
                          tuple(round(float(s), 4) for s in m.training_.size_scale),
                          tuple(None if p is None else p.frames for p in parts), m.n_clusters_,

@@ -23,14 +23,20 @@ PAPER_SETS = ("run", "run_pair", "walk")
 
 @lru_cache(maxsize=None)
 def motions(name: str):
-    return tuple(load_trial(t) for t in TRIALS[name])
+    """The motions of data set ``name`` ("run", "run_pair", "walk", ...) or of one trial id."""
+    return tuple(load_trial(t) for t in TRIALS.get(name, (name,)))
+
+
+def model(name: str, **params) -> MotionModel:
+    """The model of data set (or trial) ``name`` fitted with ``params`` (MotionModel's
+    documented defaults otherwise), cached for the kernel's lifetime: a parameter given at its
+    default is the same model as one left out."""
+    return _model(name, tuple(sorted({**MotionModel().get_params(), **params}.items())))
 
 
 @lru_cache(maxsize=None)
-def model(name: str, **params) -> MotionModel:
-    """The model of data set ``name`` ("run", "run_pair", "walk") fitted with ``params``
-    (MotionModel's documented defaults otherwise), cached for the kernel's lifetime."""
-    return MotionModel(**params).fit(motions(name))
+def _model(name: str, params: tuple) -> MotionModel:
+    return MotionModel(**dict(params)).fit(motions(name))
 
 
 @lru_cache(maxsize=None)

@@ -8,8 +8,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
+from .. import paper
 from ..data import load_trial, registry
-from . import claims
+from . import claims, study
 
 #: The k names of the matrix, in order (runs are also judged at Figure 10's k).
 K_NAMES = ("paper_k", "natural_k")
@@ -92,13 +93,11 @@ class Calibration:
 def calibrations(trials, variances=(0.95, 0.99)) -> list[Calibration]:
     """Claim 1's calibration, reported and never used as a default: for each trial and
     variance kept, the tolerances at which the gain rule gives the paper's k."""
-    from ..method import MotionModel
-
     rows = []
     for t in trials:
-        k = claims.paper.NATURAL_K[registry()[t].kind]
+        k = paper.NATURAL_K[registry()[t].kind]
         for v in variances:
-            m = MotionModel(variance_kept=v).fit(load_trial(t))
+            m = study.model(t, variance_kept=v)
             rows.append(Calibration(t, v, m.pdm_.n_modes_, m.cost_curve_.natural_k, k,
                                     claims.calibration(m.cost_curve_, k), m.period_error()))
     return rows
@@ -107,9 +106,7 @@ def calibrations(trials, variances=(0.95, 0.99)) -> list[Calibration]:
 @lru_cache(maxsize=None)
 def headline_model(trial: str, claim: str, seed: int = 0):
     """The default model of one trial (k-means seed ``seed``) at the k ``claim`` is headlined at."""
-    from ..method import MotionModel
-
-    m = MotionModel(random_state=seed).fit(load_trial(trial))
+    m = study.model(trial, random_state=seed)
     return m.with_clusters(claims.judged_k(m, registry()[trial].kind)[claims.HEADLINE[claim]])
 
 
