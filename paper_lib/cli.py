@@ -60,6 +60,8 @@ def _claims(args):
     kind = args.kind or kind_of(args.motions)
     if args.seeds < 1:
         raise PaperLibError(f"--seeds must be at least 1, got {args.seeds}")
+    if args.k is not None:
+        raise PaperLibError("claims are judged at the paper's k and at the natural k: --k does not apply")
     motions = resolve_motions(args.motions)
     params = dict(alignment=args.alignment, variance_kept=args.variance_kept, k_max=args.k_max, fps=args.fps,
                   order=args.order)

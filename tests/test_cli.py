@@ -46,7 +46,8 @@ def test_help_lists_every_command(capsys):
 
 
 def test_bad_arguments_are_one_line():
-    for args in (("fitt",), ("fit",), ("synthesize", "16_35"), ("fit", "16_35", "--k", "many")):
+    for args in (("fitt",), ("fit",), ("synthesize", "16_35"), ("fit", "16_35", "--k", "many"),
+                 ("claims", "16_35", "--k", "9")):
         out = run(*args)
         assert out.returncode == 2
         assert len(out.stderr.strip().splitlines()) == 1 and "error:" in out.stderr
