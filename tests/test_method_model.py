@@ -153,6 +153,10 @@ def test_with_params_refits_steps_5_to_7_only(run, run_model):
     assert [len(p.eigenvalues) for p in flat.csspdm_.patches_] == [len(p.eigenvalues) for p in fresh.csspdm_.patches_]
     with pytest.raises(ParameterError, match="refit for variance_kept"):
         run_model.with_params(variance_kept=0.9)
+    with pytest.raises(ParameterError, match="order must be 1 or 2"):  # checked as fit checks it
+        run_model.with_params(order=3)
+    with pytest.raises(ParameterError, match="larger than the number of frames"):
+        run_model.with_clusters(run_model.training_.n_frames + 1)
 
 
 def test_the_cost_curves_k_means_centres_start_the_fuzzy_k_means(run_model):

@@ -124,9 +124,16 @@ class MotionModel:
             "alignment", "variance_kept", "size", "n_clusters", "k_max", "rule", "tol", "fuzziness", "bound",
             "patch_variance_kept", "n_init", "random_state", "fps", "order", "n_jobs", "progress")}
 
-    def fit(self, motions) -> "MotionModel":
+    def _check_clusters(self, n_frames: int):
+        """The parameters of steps 5-7 that are checked before anything is fitted."""
         if self.order not in (1, 2) or isinstance(self.order, bool):
             raise ParameterError(f"order must be 1 or 2; got {self.order!r}")
+        if self.n_clusters is not None:
+            check_range("n_clusters", self.n_clusters, 1, integer=True)
+            if self.n_clusters > n_frames:
+                raise ParameterError(f"n_clusters={self.n_clusters} is larger than the number of frames ({n_frames})")
+
+    def fit(self, motions) -> "MotionModel":
         motions = [motions] if isinstance(motions, Motion) else list(motions)
         if not motions:
             raise ParameterError("MotionModel.fit needs at least one motion")
@@ -135,11 +142,7 @@ class MotionModel:
         rates = {round(m.frame_time, 9) for m in motions}
         if len(rates) != 1:
             raise ParameterError(f"all motions must share one frame rate (pass fps=...); got frame times {sorted(rates)}")
-        n_frames = sum(m.n_frames for m in motions)
-        if self.n_clusters is not None:
-            check_range("n_clusters", self.n_clusters, 1, integer=True)
-            if self.n_clusters > n_frames:
-                raise ParameterError(f"n_clusters={self.n_clusters} is larger than the number of frames ({n_frames})")
+        self._check_clusters(sum(m.n_frames for m in motions))
         # One thread for every linear-algebra step: small problems, and results that do not
         # depend on how many threads were free (the sweep parallelises across k instead).
         with threadpool_limits(1):
@@ -160,11 +163,12 @@ class MotionModel:
                                                 min_period=min_period_frames(self.frame_time_))
             except ParameterError:  # not periodic in shape space (e.g. unaligned travel): no period
                 self.data_period_ = None
-        self.n_clusters_ = self.cost_curve_.natural_k if self.n_clusters is None else self.n_clusters
         return self._fit_clusters()
 
     def _fit_clusters(self) -> "MotionModel":
-        """Steps 5-7 at ``n_clusters_``: patches, Markov chain, cycle and its period."""
+        """Steps 5-7 at ``n_clusters`` (None: the natural k): patches, Markov chain, cycle and
+        its period."""
+        self.n_clusters_ = self.cost_curve_.natural_k if self.n_clusters is None else int(self.n_clusters)
         centres = self.cost_curve_.centres
         start = centres[self.n_clusters_ - 1] if self.n_clusters_ <= len(centres) else None
         self.csspdm_ = CSSPDM(self.n_clusters_, self.fuzziness, self.bound, self.patch_variance_kept,
@@ -191,11 +195,9 @@ class MotionModel:
             raise ParameterError(f"with_params changes only {', '.join(_STEP_5_TO_7_PARAMS)}; refit for "
                                  f"{', '.join(other_steps)}")
         other = MotionModel(**{**self.get_params(), **params})
+        other._check_clusters(self.training_.n_frames)
         for name in _STEPS_1_TO_4:
             setattr(other, name, getattr(self, name))
-        if other.n_clusters is not None:
-            check_range("n_clusters", other.n_clusters, 1, self.training_.n_frames, integer=True)
-        other.n_clusters_ = self.cost_curve_.natural_k if other.n_clusters is None else int(other.n_clusters)
         return other._fit_clusters()
 
     def with_clusters(self, k: int) -> "MotionModel":
