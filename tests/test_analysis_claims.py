@@ -208,7 +208,7 @@ class Played(Toy):
 
 @pytest.mark.parametrize("shrink, verdict", [(0.5, HOLDS), (0.97, FAILS), (1.2, FAILS)])
 def test_claim_7_needs_a_reduction_of_five_percent(monkeypatch, shrink, verdict):
-    monkeypatch.setattr(claims, "phase_matched_error", lambda model, B: float(np.abs(B).mean()))
+    monkeypatch.setattr(claims, "phase_matched_error", lambda model, *Bs: [float(np.abs(B).mean()) for B in Bs])
     assert claims.projection(Played(shrink)).verdict == verdict
 
 
@@ -220,8 +220,7 @@ def test_phase_matched_error_is_small_in_phase_and_large_half_a_stride_out(tmp_p
     fx.write(tmp_path / "gait.bvh", fx.Layout(fps=30), 150)
     model = pl.MotionModel(n_clusters=8).fit(pl.read_bvh(tmp_path / "gait.bvh"))
     played = model.synthesize(project=False)
-    in_phase = claims.phase_matched_error(model, played)
-    out_of_phase = claims.phase_matched_error(model, np.roll(played, len(played) // 2, axis=0))
+    in_phase, out_of_phase = claims.phase_matched_error(model, played, np.roll(played, len(played) // 2, axis=0))
     assert 0 < in_phase < 0.5 * out_of_phase
 
 

@@ -23,6 +23,7 @@ from scipy.stats import spearmanr
 from .. import paper
 from ..errors import PaperLibError, ParameterError
 from ..method.markov import canonical_cycle
+from .synthesis import body_height
 
 HOLDS, PARTLY, FAILS, NOT_TESTABLE, UNSTABLE = "holds", "partly", "does not hold", "not testable", "unstable"
 VERDICTS = (HOLDS, PARTLY, FAILS, UNSTABLE, NOT_TESTABLE)
@@ -291,9 +292,9 @@ def chain_cycles(model) -> tuple[ChainCycle, ...]:
     return tuple(sorted(out, key=lambda c: (-len(c.starts), -len(c.states), c.states)))  # the played one first
 
 
-def startup_states(walk, majority=0.5, onset=None) -> tuple[int, ...]:
+def startup_states(walk, majority=0.5) -> tuple[int, ...]:
     """Clusters off the cycle most of whose frames (> ``majority``) come before gait onset."""
-    onset = walk.gait_onset() if onset is None else onset
+    onset = walk.gait_onset()
     first = walk.sequence_labels()[0]
     states = []
     for s in range(walk.n_clusters_):
@@ -476,14 +477,12 @@ def _steady_phases(model):
     return np.concatenate(idx), np.concatenate(phase)
 
 
-def phase_matched_error(model, B) -> float:
-    """Mean joint distance of one played cycle B (rows at times 0..len(B)-1) from the mean
-    captured stride at the same phase, as a fraction of body height. The played cycle's phase
-    is set by its key frames: the circular mean, over the key frames, of (mean phase of the
-    cluster's captured frames - the key frame's time in the cycle), the same for B with and
-    without projection."""
-    from .synthesis import body_height
-
+def phase_matched_error(model, *played) -> list[float]:
+    """For each played cycle B (rows at times 0..len(B)-1): the mean joint distance from the
+    mean captured stride at the same phase, as a fraction of body height. The played cycle's
+    phase is set by its key frames: the circular mean, over the key frames, of (mean phase of
+    the cluster's captured frames - the key frame's time in the cycle); one stride and one phase
+    for every B given (with and without projection, say)."""
     P = model.data_period_.frames
     idx, phase = _steady_phases(model)
     labels = model.labels_[idx]
@@ -495,10 +494,13 @@ def phase_matched_error(model, B) -> float:
     bins = np.round(phase * P).astype(int) % P
     stride = np.stack([real[bins == b].mean(axis=0) if np.any(bins == b) else np.full(real.shape[1:], np.nan)
                        for b in range(P)])
-    t = np.arange(len(B)) / model.cycle_period_frames_
-    at = np.round(((offset + t) % 1.0) * P).astype(int) % P
-    d = np.linalg.norm(model.poses(B) - stride[at], axis=2).mean(axis=1)
-    return float(np.nanmean(d) / body_height(model))
+    errors = []
+    for B in played:
+        t = np.arange(len(B)) / model.cycle_period_frames_
+        at = np.round(((offset + t) % 1.0) * P).astype(int) % P
+        d = np.linalg.norm(model.poses(B) - stride[at], axis=2).mean(axis=1)
+        errors.append(float(np.nanmean(d) / body_height(model)))
+    return errors
 
 
 def projection(model) -> Claim:
@@ -508,7 +510,7 @@ def projection(model) -> Claim:
     raw = model.synthesize(project=False)
     projected = model.csspdm_.closest_allowable(raw)[0]
     bone = [float(model.bone_length_error(model.poses(b)).mean()) for b in (raw, projected)]
-    joint = [phase_matched_error(model, b) for b in (raw, projected)]
+    joint = phase_matched_error(model, raw, projected)
     falls = [after <= (1 - REDUCTION) * before for before, after in (bone, joint)]
     verdict = _verdict(*falls)
     return Claim("7", _statement("7"), "slight deformities, reduced by projection",
