@@ -36,11 +36,16 @@ def resolve_motions(items):
     return [load_trial(x) if x in trials else read_bvh(x) for x in items]
 
 
+def _params(args) -> dict:
+    """The MotionModel parameters the model options set (all but --k and --seed)."""
+    return dict(alignment=args.alignment, variance_kept=args.variance_kept, k_max=args.k_max, fps=args.fps,
+                order=args.order)
+
+
 def _model(args, progress):
     from .method import MotionModel
 
-    return MotionModel(alignment=args.alignment, variance_kept=args.variance_kept, n_clusters=args.k,
-                       k_max=args.k_max, random_state=args.seed, fps=args.fps, order=args.order,
+    return MotionModel(**_params(args), n_clusters=args.k, random_state=args.seed,
                        progress=progress).fit(resolve_motions(args.motions))
 
 
@@ -63,12 +68,10 @@ def _claims(args):
     if args.k is not None:
         raise PaperLibError("claims are judged at the paper's k and at the natural k: --k does not apply")
     motions = resolve_motions(args.motions)
-    params = dict(alignment=args.alignment, variance_kept=args.variance_kept, k_max=args.k_max, fps=args.fps,
-                  order=args.order)
     seeds = range(args.seed, args.seed + args.seeds)
     if not args.json:
         print(f"judging claims 1-7 on {len(seeds)} k-means seed(s)...", flush=True)
-    judged = claims.judge_seeds([(motions, kind)], seeds, **params)[0]
+    judged = claims.judge_seeds([(motions, kind)], seeds, **_params(args))[0]
     first = judged[0]
     result = {"motions": list(args.motions), "kind": kind, "seeds": list(seeds),
               "natural_k": first.k["natural_k"], "natural_k_per_seed": [j.k["natural_k"] for j in judged],
