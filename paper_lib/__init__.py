@@ -13,8 +13,22 @@ beside :mod:`paper_lib.paper` (the paper's own numbers), :mod:`paper_lib.errors`
 command line (``python -m paper_lib``).
 """
 
-from .data import Motion, fetch_trial, load_trial, read_bvh, registry
-from .errors import PaperLibError
-from .method import MotionModel
-
 __all__ = ["MotionModel", "Motion", "read_bvh", "load_trial", "fetch_trial", "registry", "PaperLibError"]
+_HOME = {"MotionModel": "method", "Motion": "data", "read_bvh": "data", "load_trial": "data", "fetch_trial": "data",
+         "registry": "data", "PaperLibError": "errors"}
+
+
+def __getattr__(name):
+    """The public names, imported on first use: ``import paper_lib`` alone loads neither numpy
+    nor scikit-learn (the command line's ``--help`` and the test plugin stay light)."""
+    if name not in _HOME:
+        raise AttributeError(f"module 'paper_lib' has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f".{_HOME[name]}", __name__), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(list(globals()) + __all__)

@@ -15,18 +15,23 @@ size changes.
 
 from __future__ import annotations
 
+import os
+import signal
 import statistics
 import subprocess
 import sys
 import time
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 from sklearn.cluster import KMeans
 
 from .data import load_trial
 from .method import MotionModel
+from .errors import PaperLibError
 from .method.clustering import available_cores, cost_curve
+from .runner import REPLY_SLICE
 
 K_MAX, N_INIT, REPEAT = 40, 10, 5
 
@@ -95,7 +100,60 @@ def sweep_comparison():
           f"{_distinct(results[0])} different cost curves, new way {_distinct(results[1])}")
 
 
-def main():
+def explorer_stress(runs: int = 30, limit: float = 30.0, reply_slice=REPLY_SLICE, other="06_transition_matrices"):
+    """The explorer notebook (the one with widgets) executed ``runs`` times in a row by the
+    ``figures`` command's runner, while another notebook is executed over and over beside it:
+    the seconds of each run. Without the runner's sliced wait (``reply_slice=None``), a run
+    now and then sits for the whole cell timeout (jupyter/nbclient#312); ``limit`` is the
+    cell timeout here, so such a run fails the bench instead of waiting 600 s."""
+    import shutil
+    import tempfile
+
+    from .runner import NOTEBOOK_DIR, execute_notebook
+
+    work = Path(tempfile.mkdtemp(prefix="paper_lib_stress_"))
+    os.environ["PAPER_LIB_FIGURES_DIR"] = str(work / "figures")  # the figures folder stays as it is
+    for name in ("13_explorer", other):
+        shutil.copy(NOTEBOOK_DIR / f"{name}.ipynb", work)
+    env = {**os.environ, "LOKY_MAX_CPU_COUNT": "1"}
+    beside = subprocess.Popen([sys.executable, "-c", "import subprocess, sys\nwhile True: subprocess.run("
+                               f"[sys.executable, '-m', 'paper_lib', 'figures', {str(work / (other + '.ipynb'))!r}],"
+                               " stdout=subprocess.DEVNULL)"], env=env, start_new_session=True)
+    seconds = []
+    print(f"explorer notebook, {runs} runs in a row beside {other} (reply slice {reply_slice} s, "
+          f"cell timeout {limit:g} s)")
+    try:
+        for i in range(runs):
+            start = time.perf_counter()
+            try:
+                execute_notebook(work / "13_explorer.ipynb", int(limit), str(work), reply_slice=reply_slice)
+            except PaperLibError as exc:
+                print(f"  run {i + 1}: {exc}")
+            seconds.append(time.perf_counter() - start)
+            print(f"  run {i + 1}: {seconds[-1]:.1f} s", flush=True)
+    finally:
+        os.killpg(beside.pid, signal.SIGKILL)  # the loop, its notebook runner and that one's kernel
+        beside.wait()
+        shutil.rmtree(work, ignore_errors=True)
+    over = sum(s >= limit for s in seconds)
+    print(f"  median {statistics.median(seconds):.1f} s, longest {max(seconds):.1f} s; {over} of {runs} "
+          f"reached the {limit:g} s timeout")
+    return seconds
+
+
+def main(argv=None):
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="python -m paper_lib.bench", description=__doc__.split("\n\n")[0])
+    parser.add_argument("part", nargs="?", choices=["model", "explorer"], default="model",
+                        help="model: the sweep and fit times (default); explorer: the widget notebook's stress run")
+    parser.add_argument("--runs", type=int, default=30, help="explorer runs (default 30)")
+    parser.add_argument("--nbclient-wait", action="store_true",
+                        help="explorer: use nbclient's own wait for replies, to show the stall")
+    args = parser.parse_args(argv)
+    if args.part == "explorer":
+        explorer_stress(args.runs, reply_slice=None if args.nbclient_wait else REPLY_SLICE)
+        return
     sweep_comparison()
 
     print("\nfull fit with defaults (k = 1..40 sweep, natural k), best of 3")

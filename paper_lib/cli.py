@@ -9,17 +9,12 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 
 from . import paper
-from ._atomic import atomic_path
 from .errors import PaperLibError
-
-NOTEBOOK_DIR = Path(__file__).resolve().parent.parent / "notebooks"
-
 
 def _fetch(args):
     from .data import fetch_trial, registry
@@ -150,74 +145,10 @@ def _synthesize(args):
     print(out)
 
 
-def _settings(path) -> dict:
-    """A notebook's ``paper_lib`` metadata: ``requires`` (modules of optional extras) and
-    ``long`` (true for a notebook that takes much longer than the others: started first)."""
-    return json.loads(Path(path).read_text()).get("metadata", {}).get("paper_lib", {})
-
-
-def _requirements(path) -> list[str]:
-    """Modules a notebook declares in its metadata ``paper_lib.requires`` (optional extras)."""
-    return _settings(path).get("requires", [])
-
-
-def missing_requirements(path) -> list[str]:
-    """Declared modules that are not installed (such as hmmlearn): such a notebook is skipped,
-    not failed."""
-    import importlib.util
-
-    return [m for m in _requirements(path) if importlib.util.find_spec(m) is None]
-
-
-def runnable_notebooks() -> list[Path]:
-    return [p for p in sorted(NOTEBOOK_DIR.glob("*.ipynb")) if not missing_requirements(p)]
-
-
-def execute_notebook(path: Path, timeout: int, kernel_dir: str) -> float:
-    """Execute one notebook in place (outputs are committed) and return the seconds it took;
-    a failing cell raises PaperLibError and leaves the file as it was."""
-    import nbformat
-    from nbclient import NotebookClient
-    from nbclient.exceptions import CellExecutionError
-    from traitlets.config import Config
-
-    start = time.perf_counter()
-    nb = nbformat.read(path, as_version=4)
-    for cell in nb.cells:
-        cell.metadata.pop("execution", None)
-    try:
-        # IPC transport: a local kernel needs no TCP port. No timing metadata, and streams merged
-        # (a busy machine splits one print into several outputs): stable files.
-        config = Config({"KernelManager": {"transport": "ipc", "ip": str(Path(kernel_dir) / path.stem)}})
-        NotebookClient(nb, config=config, kernel_name="python3", timeout=timeout, record_timing=False,
-                       coalesce_streams=True, resources={"metadata": {"path": str(path.parent)}}).execute()
-    except CellExecutionError as exc:
-        raise PaperLibError(f"{path}: a cell failed ({exc.ename}: {exc.evalue}); the notebook was not rewritten") from None
-    _drop_widget_state(nb)
-    with atomic_path(path) as tmp:
-        nbformat.write(nb, tmp)
-    return time.perf_counter() - start
-
-
-WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
-
-
-def _drop_widget_state(nb):
-    """Widgets get new random ids on every run: keep their text form only, so that the
-    committed notebook is the same file each time (a live kernel draws them again)."""
-    nb.metadata.pop("widgets", None)
-    for cell in nb.cells:
-        for output in cell.get("outputs", []):
-            output.get("data", {}).pop(WIDGET_VIEW, None)
-
-
 def _figures(args):
     """Execute every notebook in place, each writing its figures; ``--jobs`` at a time."""
-    import os
-    import tempfile
-    from concurrent.futures import ProcessPoolExecutor, as_completed
-
     from .method.clustering import available_cores
+    from .runner import NOTEBOOK_DIR, missing_requirements, run_notebooks
 
     paths = sorted(NOTEBOOK_DIR.glob("*.ipynb")) if not args.notebooks else [Path(p) for p in args.notebooks]
     if not paths:
@@ -229,28 +160,14 @@ def _figures(args):
     if args.jobs is not None and args.jobs < 1:
         raise PaperLibError(f"--jobs must be at least 1, got {args.jobs}")
     jobs = min(args.jobs or available_cores(), max(len(paths), 1))
-    if jobs > 1:
-        # The notebooks share the cores; each model's sweep stays in its kernel (the same
-        # results, bit for bit: see paper_lib.method.clustering).
-        os.environ["LOKY_MAX_CPU_COUNT"] = "1"
-    kernel_dir = tempfile.mkdtemp(prefix="paper_lib_kernels_")
     print(f"executing {len(paths)} notebooks, {jobs} at a time")
-    with ProcessPoolExecutor(max_workers=jobs) as pool:
-        # The long ones first, then the beyond-the-paper notebooks (the last, longer than the
-        # rest); the optional ones (which declare extra requirements) after all others.
-        settings = {p: _settings(p) for p in paths}
-        order = sorted(paths, key=lambda p: (bool(settings[p].get("requires")), not settings[p].get("long"),
-                                             -paths.index(p)))
-        futures = {pool.submit(execute_notebook, p, args.timeout, kernel_dir): p for p in order}
-        failed = []
-        for i, future in enumerate(as_completed(futures), 1):
-            try:
-                print(f"[{i}/{len(paths)}] {futures[future].name}: {future.result():.1f} s", flush=True)
-            except PaperLibError as exc:
-                failed.append(str(exc))
-                print(f"[{i}/{len(paths)}] {futures[future].name}: failed", flush=True)
-    if failed:
-        raise PaperLibError("; ".join(failed))
+    report = run_notebooks(paths, jobs, args.timeout, progress=lambda line: print(line, flush=True))
+    if report.clean:
+        print("every output and figure is within tolerance of the committed one: nothing rewritten")
+    for name, changes in report.notebooks.items():
+        print(f"rewritten: notebooks/{name}: " + "; ".join(changes))
+    for line in report.figures:
+        print(f"rewritten: figures/{line}")
 
 
 class _Parser(argparse.ArgumentParser):

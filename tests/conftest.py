@@ -1,38 +1,15 @@
-import os
-import shutil
-import tempfile
-from pathlib import Path
-
+"""Fixtures shared by the test modules; the suite's setup (data mirror, figure checks, nbval's
+tolerance) is the plugin paper_lib.pytest_plugin, loaded from pyproject.toml."""
 import pytest
 
-SHARED_MIRROR = Path(__file__).resolve().parents[2] / "shared" / "mocap" / "cmu"
 
+@pytest.fixture(autouse=True)
+def _compute_everything(monkeypatch):
+    """Library tests never read a result another process stored (see paper_lib.method._memo):
+    a test that compares two computations must compare two."""
+    from paper_lib.method._memo import CACHE_ENV  # not at import: numpy loads after the plugin's setup
 
-FIGURES = Path(__file__).resolve().parents[1] / "figures"
-
-
-def pytest_configure(config):
-    if hasattr(config, "workerinput"):  # an xdist worker: the controller set the environment
-        return
-    # Real data come from the mirror beside the checkout when the caller set none.
-    if "PAPER_LIB_DATA_MIRROR" not in os.environ and SHARED_MIRROR.is_dir():
-        os.environ["PAPER_LIB_DATA_MIRROR"] = str(SHARED_MIRROR)
-    # Notebooks run under nbval write their figures to a temporary folder (the kernels inherit
-    # the environment) and check each against the committed figures/ as they write it
-    # (paper_lib.present.reference): a changed pixel fails the cell that drew it.
-    if "PAPER_LIB_FIGURES_DIR" not in os.environ:
-        config.regenerated_figures = Path(tempfile.mkdtemp(prefix="paper_lib_figures_"))
-        os.environ["PAPER_LIB_FIGURES_DIR"] = str(config.regenerated_figures)
-    os.environ.setdefault("PAPER_LIB_FIGURES_REFERENCE", str(FIGURES))
-    # Test files run side by side (pytest-xdist, -n in the Makefile): each model's k-means
-    # sweep then stays in its own process, which gives the same costs bit for bit.
-    if (getattr(config.option, "numprocesses", None) or 0) > 1:
-        os.environ["LOKY_MAX_CPU_COUNT"] = "1"
-
-
-def pytest_unconfigure(config):
-    if hasattr(config, "regenerated_figures"):
-        shutil.rmtree(config.regenerated_figures, ignore_errors=True)
+    monkeypatch.delenv(CACHE_ENV, raising=False)
 
 
 @pytest.fixture

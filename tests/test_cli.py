@@ -2,13 +2,13 @@ import json
 
 import pytest
 
-from paper_lib.cli import missing_requirements
+from paper_lib.runner import missing_requirements
 
-from command import run, strict_json
+from command import run, run_process, strict_json
 
 
 def test_fit_json():
-    out = run("fit", "16_35", "--json")
+    out = run_process("fit", "16_35", "--json")
     assert out.returncode == 0, out.stderr
     result = json.loads(out.stdout)
     assert set(result) >= {"natural_k", "n_frames", "cycle", "cycle_period_frames", "data_period_frames", "frame_time"}
@@ -30,7 +30,9 @@ def test_bad_input_is_one_line_without_traceback(tmp_path):
         assert out.returncode == 2
         lines = out.stderr.strip().splitlines()
         assert lines[-1].startswith("paper_lib: error: ") and "Traceback" not in out.stderr
-    assert "bad.bvh:3: file ends inside joint 'Hips'" in run("fit", str(bad)).stderr
+    process = run_process("fit", str(bad))  # a real process: exit status 2, one line, no traceback
+    assert process.returncode == 2 and len(process.stderr.splitlines()) == 1
+    assert process.stderr.startswith(f"paper_lib: error: {bad}:3: file ends inside joint 'Hips'")
 
 
 def test_help_lists_every_command(capsys):

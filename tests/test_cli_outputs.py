@@ -1,5 +1,5 @@
 """The command line's outputs: synthesized motion, fetched trials, executed notebooks."""
-from command import run, strict_json
+from command import run, run_process, strict_json
 
 
 def test_synthesize_positions_and_gif(tmp_path):
@@ -38,7 +38,7 @@ def test_figures_reports_a_failing_cell_and_leaves_the_notebook(tmp_path):
     path = tmp_path / "broken.ipynb"
     nbformat.write(nb, path)
     before = path.read_bytes()
-    out = run("figures", str(path))
+    out = run_process("figures", str(path))
     assert out.returncode == 2
     assert "broken.ipynb: a cell failed (ZeroDivisionError" in out.stderr and "Traceback" not in out.stderr
     assert path.read_bytes() == before and list(tmp_path.iterdir()) == [path]

@@ -1,6 +1,8 @@
 """Figure files: every committed figure is made by a notebook and every notebook's figure is
-committed; regenerated figures are compared with the committed ones as the notebooks write
-them under nbval (paper_lib.present.reference), which these tests check can fail."""
+committed; regenerated figures are compared with the committed ones by the tolerance of
+paper_lib.present.reference as the notebooks write them (failing the cell under the suite,
+keeping or replacing the file under make figures), which these tests check both ways, on
+the real Figure 7 too."""
 import json
 import re
 import xml.etree.ElementTree as ET
@@ -39,55 +41,125 @@ def test_committed_vector_figures_are_valid_svg():
         assert ET.parse(svg).getroot().tag.endswith("svg"), svg.name
 
 
-def test_a_changed_pixel_is_a_mismatch(tmp_path, monkeypatch):
-    image = np.zeros((20, 30, 3), dtype=np.uint8)
-    iio.imwrite(tmp_path / "ref.png", image)
-    iio.imwrite(tmp_path / "same.png", image)
-    assert reference.difference(tmp_path / "same.png", tmp_path / "ref.png") is None
-    image[5, 7] = 1
-    iio.imwrite(tmp_path / "new.png", image)
-    assert "1 pixels differ" in reference.difference(tmp_path / "new.png", tmp_path / "ref.png")
-    iio.imwrite(tmp_path / "small.png", image[:10])
-    assert "size" in reference.difference(tmp_path / "small.png", tmp_path / "ref.png")
-    (tmp_path / "a.svg").write_text("<svg/>")
-    (tmp_path / "b.svg").write_text("<svg></svg>")
-    assert "SVG text differs" in reference.difference(tmp_path / "a.svg", tmp_path / "b.svg")
-    assert reference.difference(tmp_path / "a.svg", tmp_path / "a.svg") is None
-    monkeypatch.setenv(reference.FIGURES_ENV, str(tmp_path))
-    monkeypatch.setenv(reference.REFERENCE_ENV, str(tmp_path / "refs"))
-    (tmp_path / "refs").mkdir()
-    iio.imwrite(tmp_path / "refs" / "new.png", np.zeros((20, 30, 3), dtype=np.uint8))
-    with pytest.raises(reference.FigureMismatchError, match="new.png: 1 pixels differ"):
-        reference.check(tmp_path / "new.png")
-    with pytest.raises(reference.FigureMismatchError, match="not committed"):
-        reference.check(tmp_path / "same.png")
-
-
-def test_publish_checks_against_the_reference(tmp_path, monkeypatch):
+def _line(tmp_path, name="line", y=(0, 1)):
     import matplotlib.pyplot as plt
 
     from paper_lib.present.figures import publish
 
-    monkeypatch.setenv("PAPER_LIB_FIGURES_DIR", str(tmp_path / "made"))
-    monkeypatch.delenv(reference.REFERENCE_ENV, raising=False)
     fig, ax = plt.subplots(figsize=(2, 2))
-    ax.plot([0, 1], [0, 1])
-    publish(fig, "line")
-    import shutil
+    ax.plot([0, 1], list(y))
+    publish(fig, name)
+    return tmp_path / f"{name}.png"
 
-    shutil.copytree(tmp_path / "made", tmp_path / "committed")
+
+def test_under_the_suite_a_figure_beyond_tolerance_fails_the_cell(tmp_path, monkeypatch):
+    monkeypatch.delenv(reference.REFERENCE_ENV, raising=False)
+    monkeypatch.setenv(reference.FIGURES_ENV, str(tmp_path / "committed"))
+    _line(tmp_path / "committed")
+    monkeypatch.setenv(reference.FIGURES_ENV, str(tmp_path / "made"))
     monkeypatch.setenv(reference.REFERENCE_ENV, str(tmp_path / "committed"))
-    fig, ax = plt.subplots(figsize=(2, 2))
-    ax.plot([0, 1], [0, 1])
-    publish(fig, "line")  # the same figure again: identical files
-    fig, ax = plt.subplots(figsize=(2, 2))
-    ax.plot([0, 1], [1, 0])
-    with pytest.raises(reference.FigureMismatchError, match="line.png"):
-        publish(fig, "line")
+    _line(tmp_path / "made")  # the same figure again
+    _line(tmp_path / "made", y=(0, 1 + 1e-12))  # the last bits
+    with pytest.raises(reference.FigureMismatchError, match="line.png: .* beyond tolerance"):
+        _line(tmp_path / "made", y=(1, 0))
+    with pytest.raises(reference.FigureMismatchError, match="other.png is not committed"):
+        _line(tmp_path / "made", "other")
+
+
+def test_make_figures_keeps_a_committed_figure_within_tolerance_and_replaces_one_beyond(tmp_path, monkeypatch):
+    monkeypatch.setenv(reference.FIGURES_ENV, str(tmp_path))
+    monkeypatch.delenv(reference.REFERENCE_ENV, raising=False)
+    monkeypatch.setenv(reference.CHANGES_ENV, str(tmp_path / "changes.jsonl"))
+    png = _line(tmp_path)
+    svg = png.with_suffix(".svg")
+    svg.write_text(svg.read_text() + "<!-- as committed -->")  # tell the committed file from a rewrite
+    committed = png.read_bytes(), svg.read_bytes()
+    _line(tmp_path, y=(0, 1 + 1e-12))
+    assert (png.read_bytes(), svg.read_bytes()) == committed
+    assert [json.loads(line)["detail"] for line in (tmp_path / "changes.jsonl").read_text().splitlines()] == [
+        "line.png is not committed"]
+    _line(tmp_path, y=(1, 0))
+    assert png.read_bytes() != committed[0] and "as committed" not in svg.read_text()
+    assert "beyond tolerance" in (tmp_path / "changes.jsonl").read_text().splitlines()[-1]
+    assert not list(tmp_path.glob(".line*")), "no temporary file is left behind"
+
+
+def test_a_committed_figure_with_a_black_square_is_beyond(tmp_path):
+    committed = FIGURES / "fig07_constraints_paper_k.png"
+    pixels = iio.imread(committed)
+    assert reference.compare_pixels(pixels.copy(), pixels).identical
+    pixels[200:206, 300:306] = 0
+    result = reference.compare_pixels(pixels, iio.imread(committed))
+    assert result.beyond == 36 and "rows 200-205, columns 300-305" in result.describe("fig07")
 
 
 def test_files_outside_the_figures_directory_are_not_checked(tmp_path, monkeypatch):
     monkeypatch.setenv(reference.FIGURES_ENV, str(tmp_path / "figures"))
     monkeypatch.setenv(reference.REFERENCE_ENV, str(tmp_path / "committed"))
-    iio.imwrite(tmp_path / "walk.png", np.zeros((4, 4, 3), dtype=np.uint8))
-    reference.check(tmp_path / "walk.png")  # e.g. `synthesize --out walk.gif`: no reference
+    with reference.figure_files(tmp_path / "walk.gif") as (tmp,):  # e.g. `synthesize --out walk.gif`
+        iio.imwrite(tmp, np.zeros((2, 4, 4, 3), dtype=np.uint8), extension=".gif")
+    assert (tmp_path / "walk.gif").exists()
+
+
+# --- the tolerance on the real Figure 7 (the paper's k: run 25, walk 30) ----------------------
+
+def _figure_7(models):
+    import io
+
+    import matplotlib.pyplot as plt
+
+    from paper_lib.present import figures
+
+    fig = figures.fig07_constraints(dict(zip(("(a) run, paper's k", "(b) walk, paper's k"), models)))
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", metadata={"Software": None})
+    plt.close(fig)
+    return reference.decode_png(buffer.getvalue())
+
+
+@pytest.fixture(scope="module")
+def last_bits_models():
+    """Figure 7's models fitted to motions perturbed in the last bits (every channel value of
+    the BVH files one floating-point step up), as another CPU's rounding would."""
+    import dataclasses
+
+    from paper_lib import MotionModel, load_trial
+
+    def perturbed(trial):
+        m = load_trial(trial)
+        return dataclasses.replace(m, values=np.nextafter(m.values, np.inf))
+
+    return (MotionModel().fit(perturbed("16_35")).with_clusters(25),
+            MotionModel().fit(perturbed("16_32")).with_clusters(30))
+
+
+COMMITTED_FIGURE_7 = FIGURES / "fig07_constraints_paper_k.png"
+
+
+def test_figure_7_from_models_perturbed_in_the_last_bits_is_within_tolerance(last_bits_models):
+    result = reference.compare_pixels(_figure_7(last_bits_models), iio.imread(COMMITTED_FIGURE_7))
+    assert result.within, result.describe("fig07")
+
+
+def test_figure_7_at_k_29_instead_of_30_is_beyond(last_bits_models):
+    run, walk = last_bits_models
+    result = reference.compare_pixels(_figure_7((run, walk.with_clusters(29))), iio.imread(COMMITTED_FIGURE_7))
+    assert not result.within and result.beyond > 1000
+
+
+def test_figure_7_with_one_patch_moved_is_beyond(last_bits_models):
+    import copy
+    import dataclasses
+
+    run, walk = last_bits_models
+    moved = copy.copy(walk)
+    moved.csspdm_ = copy.copy(walk.csspdm_)
+    patches = list(walk.csspdm_.patches_)
+    extent = np.ptp(walk.reduced_[:, :2], axis=0)
+    patches[5] = dataclasses.replace(patches[5], mean=patches[5].mean + np.r_[0.02 * extent, np.zeros(len(
+        patches[5].mean) - 2)])  # 2% of the data's extent: a few pixels
+    moved.csspdm_.patches_ = tuple(patches)
+    result = reference.compare_pixels(_figure_7((run, moved)), iio.imread(COMMITTED_FIGURE_7))
+    assert not result.within, result.describe("fig07")
+    # only round the moved patch: the rest of the figure is unchanged
+    assert np.ptp(result.rows) < 100 and np.ptp(result.columns) < 100, result.describe("fig07")

@@ -51,3 +51,29 @@ def test_chunks_deal_every_k_once_with_even_work():
 def test_bad_parameters_raise_clear_errors(kwargs, message):
     with pytest.raises(ParameterError, match=message):
         cost_curve(loop()[:20, :2], **kwargs)
+
+
+def test_restarts_are_scikit_learns_bit_for_bit_and_a_near_tie_goes_to_the_first():
+    from paper_lib.method.clustering import kmeans
+
+    B = LinearPDM(0.9).fit(loop(seed=1)).project(loop(seed=1))
+    for k in (2, 5, 9):
+        ours, theirs = kmeans(B, k), KMeans(n_clusters=k, n_init=10, random_state=0).fit(B)
+        assert ours.inertia_ == theirs.inertia_ and np.array_equal(ours.cluster_centers_, theirs.cluster_centers_)
+    # Four points on a square: two partitions of equal cost in exact arithmetic, whose costs a
+    # different rounding may order either way; the first restart that reaches either is kept.
+    square = np.array([[0.0, 0.0], [0.0, 1.0], [1.0, 0.0], [1.0, 1.0]]) * (1 + 1e-15 * np.arange(4))[:, None]
+    costs = [KMeans(n_clusters=2, n_init=1, random_state=s).fit(square).inertia_
+             for s in [np.random.RandomState(0)] * 10]
+    chosen = kmeans(square, 2)
+    first = int(np.argmax(np.asarray(costs) <= min(costs) * (1 + 1e-9)))
+    assert chosen.inertia_ == costs[first]
+
+
+def test_first_min_breaks_ties_by_index_within_the_tolerance():
+    from paper_lib._ties import first_max, first_min
+
+    assert first_min([3.0, 1.0 + 1e-12, 1.0, 2.0]) == 1  # equal within 1e-9: the first
+    assert first_min([3.0, 1.0 + 1e-6, 1.0]) == 2
+    assert list(first_max(np.array([[0.5, 0.5 - 1e-16], [0.2, 0.8]]), axis=1)) == [0, 1]
+    assert first_min([0.0, 1e-15, 0.0], atol=1e-9) == 0

@@ -51,3 +51,15 @@ def test_squared_distances_have_the_bits_of_numpys_sum(t):
     rng = np.random.default_rng(t)
     B, C = rng.normal(size=(50, t)) * rng.uniform(0.1, 10, t), rng.normal(size=(7, t))
     np.testing.assert_array_equal(squared_distances(B, C), ((B[:, None, :] - C[None]) ** 2).sum(axis=2))
+
+
+def test_a_shape_inside_two_patches_goes_to_the_lower_one_whatever_the_rounding():
+    _, B, cs, _ = fit_chain(loop(), 8)
+    dist = np.linalg.norm(np.stack([p.closest(B) for p in cs.patches_]) - B[None], axis=2)  # (patches, frames)
+    shared = np.flatnonzero((dist < 1e-9).sum(axis=0) >= 2)
+    assert len(shared) > 0  # training frames where two patches overlap
+    for frame in shared:
+        lowest = np.flatnonzero(dist[:, frame] < 1e-9)[0]
+        for noise in (0.0, 1e-15, -1e-15):  # another CPU's last bits
+            _, which = cs.closest_allowable((B[frame] * (1 + noise))[None])
+            assert which[0] == lowest

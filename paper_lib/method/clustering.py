@@ -25,8 +25,10 @@ from sklearn.cluster import KMeans
 from threadpoolctl import threadpool_limits
 from tqdm import tqdm
 
+from .._ties import first_min
 from ..errors import ParameterError
 from .._validation import as_data_matrix, check_range
+from ._memo import shared
 
 RULES = ("gain", "kneedle")
 
@@ -75,15 +77,30 @@ def natural_k(ks, costs, rule: str = "gain", tol: float = 0.01) -> int:
 
 
 def kmeans(B, k: int, n_init: int = 10, random_state: int = 0) -> KMeans:
-    """scikit-learn k-means (k-means++ seeding, ``n_init`` restarts, fixed seed). Call it
-    under ``threadpool_limits(1)`` for results that do not depend on thread timing (see the
-    module docstring); :func:`cost_curve` and :class:`~paper_lib.method.csspdm.CSSPDM` do."""
-    return KMeans(n_clusters=k, n_init=n_init, random_state=random_state).fit(B)
+    """scikit-learn k-means (k-means++ seeding, fixed seed), the best of ``n_init`` restarts.
+
+    The restarts are scikit-learn's own, run one at a time from one random stream (the same
+    fits, bit for bit, as ``KMeans(n_init=n_init)``); the best is the first whose cost is
+    within a relative 1e-9 of the lowest (:func:`~paper_lib._ties.first_min`), so that two
+    restarts that reach equal costs cannot swap on a CPU that rounds differently (scikit-learn
+    takes any strictly lower cost of another partition). Call it under
+    ``threadpool_limits(1)`` for results that do not depend on thread timing;
+    :func:`cost_curve` and :class:`~paper_lib.method.csspdm.CSSPDM` do."""
+    stream = np.random.RandomState(random_state)
+    fits = [KMeans(n_clusters=k, n_init=1, random_state=stream).fit(B) for _ in range(n_init)]
+    return fits[int(first_min([f.inertia_ for f in fits]))]
+
+
+@shared
+def _fit(B, k: int, n_init: int, random_state: int) -> tuple[float, np.ndarray]:
+    """One point of the cost curve: the best restart's cost and centres."""
+    f = kmeans(B, k, n_init, random_state)
+    return float(f.inertia_), f.cluster_centers_
 
 
 def _fits(B, ks, n_init, random_state) -> list[tuple[float, np.ndarray]]:
     with threadpool_limits(1):
-        return [(float(f.inertia_), f.cluster_centers_) for f in (kmeans(B, int(k), n_init, random_state) for k in ks)]
+        return [_fit(B, int(k), n_init, random_state) for k in ks]
 
 
 def available_cores() -> int:

@@ -17,9 +17,11 @@ from dataclasses import dataclass
 import numpy as np
 from threadpoolctl import threadpool_limits
 
+from .._ties import first_max, first_min
 from .clustering import kmeans
 from ..errors import ParameterError
 from .._validation import as_data_matrix, check_range
+from ._memo import shared
 
 
 def _pairwise_sum(a, start: int = 0, n: int | None = None) -> np.ndarray:
@@ -59,6 +61,7 @@ def squared_distances(B, centres, work=None) -> np.ndarray:
     return _pairwise_sum(work)
 
 
+@shared
 def fuzzy_c_means(B, centres, m: float = 2.0, max_iter: int = 300, tol: float = 1e-7):
     """Fuzzy c-means from initial centres. Returns (centres, memberships (n, k), iterations).
 
@@ -175,7 +178,7 @@ class CSSPDM:
                 raise ParameterError(f"start must be {self.n_clusters} centres of {B.shape[1]} values; got "
                                      f"shape {np.shape(start)}")
             self.centres_, self.memberships_, self.n_iter_ = fuzzy_c_means(B, start, self.fuzziness)
-        self.labels_ = self.memberships_.argmax(axis=1)
+        self.labels_ = first_max(self.memberships_, axis=1)  # a tie goes to the lower cluster
         self.patches_ = tuple(
             fit_patch(B[self.labels_ == k], np.flatnonzero(self.labels_ == k), self.bound,
                       self.patch_variance_kept, centre=self.centres_[k])
@@ -193,7 +196,9 @@ class CSSPDM:
         B = as_data_matrix(B, name="B")
         candidates = np.stack([p.closest(B) for p in self.patches_])  # (k, n, t)
         dist = np.linalg.norm(candidates - B[None], axis=2)
-        which = dist.argmin(axis=0)
+        # A shape inside several patches is at a distance of rounding noise from each: the
+        # lowest patch within 1e-9 of the shape's size wins, on every CPU.
+        which = first_min(dist, axis=0, atol=1e-9 * (1.0 + np.abs(B).max(axis=1)))
         return candidates[which, np.arange(len(B))], which
 
     def distance_to_model(self, B) -> np.ndarray:

@@ -16,22 +16,21 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Polygon  # noqa: E402
 
-from .._atomic import atomic_path  # noqa: E402
-from .reference import check, figures_dir  # noqa: E402
+from .reference import figure_files, figures_dir  # noqa: E402
 from .render import SIDE_COLOURS, render_strip, render_trajectory, side_of  # noqa: E402
 
 FORMATS = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
 
 
 def publish(fig, name: str):
-    """Write ``name``.png and ``name``.svg (to a temporary file, then renamed) and return fig;
-    under the test suite, check them against the committed figures (see :mod:`.reference`)."""
+    """Write ``name``.png and ``name``.svg and return fig: kept or replaced together by the
+    figure rule of :mod:`.reference` (under the test suite, checked against the committed
+    figures; under ``make figures``, the committed files stay unless the figure changed)."""
     out = figures_dir()
     out.mkdir(parents=True, exist_ok=True)
-    for fmt, metadata in FORMATS.items():
-        with atomic_path(out / f"{name}.{fmt}") as tmp:
+    with figure_files(*(out / f"{name}.{fmt}" for fmt in FORMATS)) as tmps:
+        for tmp, (fmt, metadata) in zip(tmps, FORMATS.items()):
             fig.savefig(tmp, format=fmt, metadata=metadata)
-        check(out / f"{name}.{fmt}")
     plt.close(fig)
     return fig
 

@@ -17,9 +17,8 @@ from pathlib import Path
 
 import numpy as np
 
-from .._atomic import atomic_path
 from ..errors import ParameterError
-from .reference import check
+from .reference import figure_files
 
 SIDE_COLOURS = {"left": "#3b6fb6", "right": "#e08a2c", "centre": "#8c8c8c"}
 JOINT_COLOUR = "#4d4d4d"
@@ -154,13 +153,12 @@ def render_animation(path, sequences, body, fps: float, *, height=360, width_per
             actors += _add_body(plotter, *_body(pv, pose, body, bone_radius, joint_radius)).values()
         frames.append(plotter.screenshot(return_img=True))
     plotter.close()
-    with atomic_path(path) as tmp:
+    with figure_files(path) as (tmp,):
         if path.suffix.lower() == ".gif":
             iio.imwrite(tmp, np.stack(frames), extension=".gif", duration=1000.0 / fps, loop=0)
         else:  # one encoder thread and no metadata: the same bytes every time
             iio.imwrite(tmp, np.stack(frames), plugin="FFMPEG", fps=fps, codec="libx264", pixelformat="yuv420p",
                         macro_block_size=2, ffmpeg_params=["-threads", "1", "-fflags", "+bitexact", "-map_metadata", "-1"])
-    check(path)
     return path
 
 

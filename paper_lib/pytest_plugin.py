@@ -1,0 +1,96 @@
+"""The test suite's setup, as a pytest plugin: ``-p paper_lib.pytest_plugin`` in
+``pyproject.toml``'s ``addopts``, so that it holds however the tests are invoked (``make test``,
+``pytest``, or ``pytest notebooks/03_cost_curves.ipynb`` to re-check one notebook).
+
+* Real data come from the mirror beside the checkout (``../shared/mocap/cmu``) when the
+  caller set no ``PAPER_LIB_DATA_MIRROR``.
+* Notebooks run under nbval write their figures to a temporary folder and check each one
+  against the committed ``figures/`` as they write it: a figure beyond the tolerance of
+  :mod:`paper_lib.present.reference` fails the cell that drew it.
+* nbval compares each cell's printed results with the committed ones by that module's
+  tolerance for numbers (one unit in the last printed digit; whole numbers exactly), and
+  character for character otherwise.
+* The test processes, the notebooks' kernels and the command lines the tests start run
+  under OpenBLAS's Sandybridge kernels (AVX without FMA) unless ``OPENBLAS_CORETYPE`` is set:
+  the committed outputs were made with its AVX-512 kernels, so every run of the suite checks
+  that they hold on a CPU that rounds differently (on x86-64 Linux, where OpenBLAS reads it).
+* The notebooks' kernels share the run's expensive steps (:mod:`paper_lib.method._memo`)
+  through a temporary folder of the session's; the library tests compute everything
+  themselves (``tests/conftest.py``), so that a test comparing two computations compares two.
+* With test files side by side (pytest-xdist, ``-n`` > 1) each model's k-means sweep stays in
+  its own process (the same costs, bit for bit).
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+import platform
+import shutil
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+SHARED_MIRROR = ROOT.parent / "shared" / "mocap" / "cmu"
+#: The BLAS kernels of the suite's processes (see the module docstring).
+TEST_CORETYPE = "Sandybridge"
+
+
+def _tolerant(compare_outputs):
+    """nbval's comparison, given regenerated outputs whose values within tolerance of the
+    committed ones have been replaced by them: nbval then reports only real differences."""
+    from .present.reference import settle
+
+    @functools.wraps(compare_outputs)
+    def compare(self, test, ref, skip_compare=None):
+        return compare_outputs(self, settle(test, ref)[0], ref, skip_compare)
+
+    compare.tolerant = True
+    return compare
+
+
+def pytest_configure(config):
+    worker = hasattr(config, "workerinput")  # an xdist worker: the controller set the environment
+    if not worker and platform.system() == "Linux" and platform.machine() == "x86_64":
+        os.environ.setdefault("OPENBLAS_CORETYPE", TEST_CORETYPE)  # before anything loads numpy
+    try:
+        from nbval.plugin import IPyNbCell
+    except ImportError:  # no nbval: no notebooks to compare
+        IPyNbCell = None
+    if IPyNbCell is not None and not getattr(IPyNbCell.compare_outputs, "tolerant", False):
+        IPyNbCell.compare_outputs = _tolerant(IPyNbCell.compare_outputs)
+    if worker:
+        return
+    from .method._memo import CACHE_ENV
+
+    if "PAPER_LIB_DATA_MIRROR" not in os.environ and SHARED_MIRROR.is_dir():
+        os.environ["PAPER_LIB_DATA_MIRROR"] = str(SHARED_MIRROR)
+    # The notebooks' kernels inherit the environment.
+    config._paper_lib_temporary = []
+    for variable, prefix in (("PAPER_LIB_FIGURES_DIR", "paper_lib_figures_"), (CACHE_ENV, "paper_lib_cache_")):
+        if variable not in os.environ:
+            config._paper_lib_temporary.append(tempfile.mkdtemp(prefix=prefix))
+            os.environ[variable] = config._paper_lib_temporary[-1]
+    os.environ.setdefault("PAPER_LIB_FIGURES_REFERENCE", str(ROOT / "figures"))
+    if (getattr(config.option, "numprocesses", None) or 0) > 1:
+        os.environ["LOKY_MAX_CPU_COUNT"] = "1"
+
+
+def pytest_report_header(config):
+    coretype = os.environ.get("OPENBLAS_CORETYPE")
+    return [f"paper_lib: OpenBLAS kernels {coretype or 'of this CPU'}"
+            + (" (the committed outputs were made with SkylakeX's)" if coretype else "")]
+
+
+def pytest_ignore_collect(collection_path: Path, config):
+    """A notebook that needs an optional extra that is not installed is not collected."""
+    from .runner import missing_requirements
+
+    if collection_path.suffix == ".ipynb" and missing_requirements(collection_path):
+        return True
+    return None
+
+
+def pytest_unconfigure(config):
+    for folder in getattr(config, "_paper_lib_temporary", ()):
+        shutil.rmtree(folder, ignore_errors=True)
