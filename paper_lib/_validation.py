@@ -1,5 +1,7 @@
 """Input checks shared by the model steps, so bad parameters fail with a named, clear error."""
 
+import inspect
+
 import numpy as np
 
 from .errors import ParameterError
@@ -35,3 +37,9 @@ def check_range(name, value, low=None, high=None, *, low_open=False, high_open=F
         hi = "" if high is None else f"{high}{')' if high_open else ']'}"
         raise ParameterError(f"{name} must be in {lo or '(-inf'}, {hi or 'inf)'}; got {value!r}")
     return value
+
+
+def param_names(cls) -> tuple[str, ...]:
+    """The parameters of ``cls.__init__`` (scikit-learn's convention: each one stored under its
+    own name), read from the signature rather than listed twice."""
+    return tuple(p for p in inspect.signature(cls.__init__).parameters if p != "self")

@@ -100,12 +100,12 @@ def sweep_comparison():
           f"{_distinct(results[0])} different cost curves, new way {_distinct(results[1])}")
 
 
-def explorer_stress(runs: int = 30, limit: float = 30.0, reply_slice=REPLY_SLICE, other="06_transition_matrices"):
+def explorer_stress(runs: int = 30, limit: float = 60.0, reply_slice=REPLY_SLICE, other="06_transition_matrices"):
     """The explorer notebook (the one with widgets) executed ``runs`` times in a row by the
     ``figures`` command's runner, while another notebook is executed over and over beside it:
     the seconds of each run. Without the runner's sliced wait (``reply_slice=None``), a run
-    now and then sits for the whole cell timeout (jupyter/nbclient#312); ``limit`` is the
-    cell timeout here, so such a run fails the bench instead of waiting 600 s."""
+    now and then sits idle for the whole cell timeout (jupyter/nbclient#312); ``limit`` is the
+    cell timeout here (instead of 600 s), so such a run shows as one that reached it."""
     import shutil
     import tempfile
 
@@ -141,18 +141,79 @@ def explorer_stress(runs: int = 30, limit: float = 30.0, reply_slice=REPLY_SLICE
     return seconds
 
 
+#: main before the shape space and the lazy imports (issue 17): the "old" of the command bench.
+BASELINE = "d915a2f"
+COMMANDS = (("fit", "16_32", "--json"), ("claims", "16_32", "--json"))
+
+
+def _source_at(commit: str) -> Path:
+    """The package as it was at ``commit`` (``git archive``), in a temporary folder."""
+    import tempfile
+
+    root = Path(__file__).resolve().parents[1]
+    folder = Path(tempfile.mkdtemp(prefix=f"paper_lib_{commit}_"))
+    archive = subprocess.run(["git", "-C", str(root), "archive", commit, "paper_lib"], capture_output=True, check=True)
+    subprocess.run(["tar", "-x", "-C", str(folder)], input=archive.stdout, check=True)
+    return folder
+
+
+def _whole_process(source: Path, args, repeat: int) -> float:
+    """Median seconds of ``python -m paper_lib ARGS`` importing the package from ``source``."""
+    env = {**os.environ, "PYTHONPATH": str(source)}
+    env.pop("LOKY_MAX_CPU_COUNT", None)
+
+    def once():
+        subprocess.run([sys.executable, "-m", "paper_lib", *args], cwd=source, env=env, check=True,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+
+    return _time(once, repeat, statistics.median)
+
+
+def command_comparison(repeat: int = 3):
+    """Whole-process ``fit`` and ``claims`` of the walk, the code of :data:`BASELINE` against
+    this one, side by side in one run: idle, then beside one busy process."""
+    import shutil
+
+    old, new = _source_at(BASELINE), Path(__file__).resolve().parents[1]
+    print(f"whole-process command line, {BASELINE} (old) against this checkout (new), median of {repeat}, "
+          f"{available_cores()} cores")
+    print(f"  {'command':>22} {'':>4} {'idle':>7} {'1 busy':>7} {'busy/idle':>10}")
+    try:
+        for args in COMMANDS:
+            times = {}
+            for label, source in (("old", old), ("new", new)):
+                times[label] = [_whole_process(source, args, repeat)]
+            busy = subprocess.Popen([sys.executable, "-c", "while True: pass"])
+            try:
+                time.sleep(0.5)
+                for label, source in (("old", old), ("new", new)):
+                    times[label].append(_whole_process(source, args, repeat))
+            finally:
+                busy.kill()
+                busy.wait()
+            for label, (idle, loaded) in times.items():
+                print(f"  {' '.join(args):>22} {label:>4} {idle:7.2f} {loaded:7.2f} {loaded / idle:10.2f}")
+            print(f"  {'':>22} new/old idle: {times['new'][0] / times['old'][0]:.2f}")
+    finally:
+        shutil.rmtree(old, ignore_errors=True)
+
+
 def main(argv=None):
     import argparse
 
     parser = argparse.ArgumentParser(prog="python -m paper_lib.bench", description=__doc__.split("\n\n")[0])
-    parser.add_argument("part", nargs="?", choices=["model", "explorer"], default="model",
-                        help="model: the sweep and fit times (default); explorer: the widget notebook's stress run")
+    parser.add_argument("part", nargs="?", choices=["model", "commands", "explorer"], default="model",
+                        help="model: the sweep and fit times (default); commands: whole-process fit and claims, "
+                             "old against new; explorer: the widget notebook's stress run")
     parser.add_argument("--runs", type=int, default=30, help="explorer runs (default 30)")
     parser.add_argument("--nbclient-wait", action="store_true",
                         help="explorer: use nbclient's own wait for replies, to show the stall")
     args = parser.parse_args(argv)
     if args.part == "explorer":
         explorer_stress(args.runs, reply_slice=None if args.nbclient_wait else REPLY_SLICE)
+        return
+    if args.part == "commands":
+        command_comparison()
         return
     sweep_comparison()
 

@@ -112,8 +112,8 @@ def _synthesize(args):
     from .present.render import render_animation
 
     out = Path(args.out)
-    kind = out.suffix.lower()
-    if kind not in OUTPUTS:
+    suffix = out.suffix.lower()
+    if suffix not in OUTPUTS:
         raise PaperLibError(f"--out {out}: expected a {', '.join(OUTPUTS[:-1])} or {OUTPUTS[-1]} file name")
     if not out.parent.is_dir():
         raise PaperLibError(f"--out {out}: directory {out.parent} does not exist")
@@ -123,14 +123,14 @@ def _synthesize(args):
         raise PaperLibError(f"--video-fps must be positive, got {args.video_fps}")
     model = _model(args, progress=True)
     n = max(1, int(round(args.seconds / model.frame_time_)))
-    B = model.synthesize(n, mode=args.mode, random_state=args.seed, kind=args.curve, variation=args.variation)
+    B = model.synthesize(n, mode=args.mode, random_state=args.seed, curve=args.curve, variation=args.variation)
     print(f"model: {model.n_clusters_} clusters, cycle of {len(model.cycle_)}, period "
           f"{model.cycle_period_frames_:.1f} frames (data: "
           f"{model.data_period_.frames if model.data_period_ else 'none'}); {n} frames, mode {args.mode}",
           file=sys.stderr)
     poses = model.poses(B)
-    if kind in VIDEO_FPS:  # renders follow the body (on the spot): it stays large in the frame
-        step = max(1, int(round(1.0 / ((args.video_fps or VIDEO_FPS[kind]) * model.frame_time_))))
+    if suffix in VIDEO_FPS:  # renders follow the body (on the spot): it stays large in the frame
+        step = max(1, int(round(1.0 / ((args.video_fps or VIDEO_FPS[suffix]) * model.frame_time_))))
         render_animation(out, poses[::step], model.body_, fps=1.0 / (step * model.frame_time_), progress=True)
         print(out)
         return
@@ -138,7 +138,7 @@ def _synthesize(args):
         poses = model.travel(poses)
         speed = float(np.linalg.norm(model.velocity_))
         print(f"travelling at {speed:.2f} units/s (the training motion's steady speed)", file=sys.stderr)
-    if kind == ".bvh":
+    if suffix == ".bvh":
         save_bvh(out, model, poses)
     else:
         save_positions(out, poses, model.body_, model.frame_time_)

@@ -7,10 +7,11 @@ extracted trajectories), as read in ``../shared/paper/READING.md``.
 
 from __future__ import annotations
 
-#: Natural number of clusters read off the cost curves (section 3.2, Figure 6).
-NATURAL_K = {"run": 25, "walk": 30}
+#: The number of clusters the paper reads off its cost curves by eye as "natural" (section
+#: 3.2, Figure 6); our own rule's answer is ``natural_k`` everywhere else.
+CLUSTERS = {"run": 25, "walk": 30}
 #: Clusters of the running model of Figure 10 (contradicts the 25 of section 3.2).
-RUN_K_FIG10 = 15
+RUN_CLUSTERS_FIGURE_10 = 15
 #: The walking model of Figure 11: key frames on the cycle, of all clusters.
 WALK_CYCLE_STATES = 19
 WALK_CLUSTERS = 30

@@ -15,7 +15,9 @@ from paper_lib.method.markov import MarkovChain
 
 
 class Toy:
-    """A fitted-model stand-in: a real MarkovChain over given label sequences."""
+    """A fitted-model stand-in with the face the claims read (MotionModel's): its chain (a
+    real MarkovChain over given label sequences) and its cycles, the transition matrix, the
+    cost curve, the periods, the label sequences and the gait onset."""
 
     def __init__(self, sequences, n_clusters=None, onset=0, data_period=None, cost_curve=None):
         self._sequences = [np.asarray(s) for s in sequences]
@@ -26,6 +28,22 @@ class Toy:
         self._onset = onset
         self.data_period_ = None if data_period is None else type("P", (), {"frames": data_period})()
         self.cost_curve_ = cost_curve
+
+    transitions_ = property(lambda self: self.chain_.transitions_)
+    occupancy_ = property(lambda self: self.chain_.occupancy_)
+    natural_k_ = property(lambda self: self.cost_curve_.natural_k)
+
+    def cycles(self):
+        return self.chain_.cycles()
+
+    def paths(self):
+        return self.chain_.paths()
+
+    def path_from(self, cluster):
+        return self.chain_.path_from(cluster)
+
+    def cycle_period(self, cycle):
+        return self.chain_.cycle_period(cycle)
 
     def sequence_labels(self):
         return self._sequences
@@ -193,8 +211,11 @@ class Played(Toy):
 
     def __init__(self, shrink):
         super().__init__([loop(range(4), 5)], data_period=20)
-        self.csspdm_ = type("C", (), {"closest_allowable": staticmethod(lambda B: (B * shrink, None))})()
+        self._shrink = shrink
         self.patch_variance_kept = 1.0
+
+    def closest_allowable(self, B):
+        return B * self._shrink, None
 
     def synthesize(self, project=True):
         return np.full((10, 2), 1.0)
@@ -208,7 +229,9 @@ class Played(Toy):
 
 @pytest.mark.parametrize("shrink, verdict", [(0.5, HOLDS), (0.97, FAILS), (1.2, FAILS)])
 def test_claim_7_needs_a_reduction_of_five_percent(monkeypatch, shrink, verdict):
-    monkeypatch.setattr(claims, "phase_matched_error", lambda model, *Bs: [float(np.abs(B).mean()) for B in Bs])
+    from paper_lib.analysis.claims import measures
+
+    monkeypatch.setattr(measures, "phase_matched_error", lambda model, *Bs: [float(np.abs(B).mean()) for B in Bs])
     assert claims.projection(Played(shrink)).verdict == verdict
 
 
@@ -257,4 +280,6 @@ def test_every_protocol_rule_names_a_headline_k():
 
 @pytest.mark.parametrize("verdicts, expected", [((True, True), HOLDS), ((True, False), PARTLY), ((False, False), FAILS)])
 def test_verdict_from_conditions(verdicts, expected):
-    assert claims._verdict(*verdicts) == expected
+    from paper_lib.analysis.claims.judge import _verdict
+
+    assert _verdict(*verdicts) == expected

@@ -5,7 +5,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from paper_lib.errors import ParameterError
-from paper_lib.method.markov import MarkovChain, SecondOrderChain
+from paper_lib.method.markov import MarkovChain, SecondOrderChain, canonical_cycle
 from paper_lib.method.periods import data_period
 
 from synthetic import figure_eight, fit_chain, loop
@@ -90,7 +90,7 @@ def test_second_order_chain_counts_within_sequences():
     assert chain.counts_ == {(0, 1): {2: 1}, (3, 0): {1: 1}}
     assert chain.dwell_ == {(0, 1): 2.0, (3, 0): 3.0}  # first runs (no context) and last runs (cut) left out
     assert chain.next_state(1, 2) is None
-    np.testing.assert_array_equal(SecondOrderChain.jumps([5, 5, 2, 2, 2, 5]), [5, 2, 5])
+    assert chain.entries_ == {(0, 1): 2, (1, 2): 1, (3, 0): 1} and chain.dead_ends_ == (2,)
 
 
 @pytest.mark.parametrize("n_states, sequences, message", [
@@ -108,3 +108,28 @@ def test_cycles_lists_every_cycle_with_the_starts_that_end_on_it():
     chain = MarkovChain(6).fit(labels)
     assert chain.cycles() == {(0, 1, 2): (0, 1, 2), (3, 4): (3, 4, 5)}
     assert chain.dominant_cycle() == (0, 1, 2)  # as many starts: the longer
+
+
+def test_both_chains_answer_the_same_questions():
+    from paper_lib.method.markov import chain_of_order
+
+    X = figure_eight(period=100)
+    _, _, cs, first = fit_chain(X, 12)
+    second = chain_of_order(2, 12).fit([cs.labels_])
+    for chain in (first, chain_of_order(1, 12).fit([cs.labels_]), second):
+        cycle = chain.dominant_cycle()
+        cycles = chain.cycles()
+        assert cycle in cycles and all(set(starts) <= set(range(12)) for starts in cycles.values())
+        assert chain.cycle_period(cycle) == pytest.approx(chain.dwell_along(cycle).sum())
+        assert all(p.cycle for p in chain.paths()) and chain.dead_ends_ == ()
+        for state in range(12):  # the walk from any cluster ends on one of the cycles
+            assert canonical_cycle(chain.path_from(state).cycle) in cycles
+    with pytest.raises(ParameterError, match="order must be one of 1, 2"):
+        chain_of_order(3, 12)
+
+
+def test_the_second_order_walk_from_a_cluster_enters_it_the_most_common_way():
+    labels = np.array([0, 1, 2, 0, 1, 2, 3, 1, 2, 0, 1, 2])  # 1 is entered from 0 three times, from 3 once
+    chain = SecondOrderChain(4).fit([labels])
+    assert chain.path_from(1).cycle == (1, 2, 0)
+    assert chain.path_from(3).transient[:1] == (3,)

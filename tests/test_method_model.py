@@ -81,7 +81,7 @@ def test_sampled_synthesis_is_seeded_and_allowable(run_model):
 
 @pytest.mark.parametrize("kwargs, message", [
     ({"mode": "dance"}, "mode must be one of"),
-    ({"kind": "quintic"}, "kind must be one of"),
+    ({"curve": "quintic"}, "curve must be one of"),
     ({"n_frames": 0}, "n_frames"),
 ])
 def test_bad_synthesis_arguments(run_model, kwargs, message):
@@ -126,9 +126,9 @@ def test_travel_moves_the_root_at_the_steady_speed(run, run_model):
 
 def test_order_2_model_uses_the_second_order_cycle_and_its_timing(run, run_model):
     two = pl.MotionModel(order=2).fit(run)
-    assert two.chain2_.cycle_period(two.cycle_) == pytest.approx(two.cycle_period_frames_)
+    assert two.chain_.cycle_period(two.cycle_) == pytest.approx(two.cycle_period_frames_)
     assert two.cycle_dwell_times().sum() == pytest.approx(two.cycle_period_frames_)
-    np.testing.assert_array_equal(two.chain_.transitions_, run_model.chain_.transitions_)  # Figure 9's chain
+    np.testing.assert_array_equal(two.transitions_, run_model.transitions_)  # Figure 9's matrix either way
     assert two.synthesize().shape[0] == round(two.cycle_period_frames_)
     assert two.with_clusters(12).order == 2
     with pytest.raises(ParameterError, match="order must be 1 or 2"):
@@ -156,7 +156,7 @@ def test_with_params_refits_steps_5_to_7_only(run, run_model):
     with pytest.raises(ParameterError, match="order must be 1 or 2"):  # checked as fit checks it
         run_model.with_params(order=3)
     with pytest.raises(ParameterError, match="larger than the number of frames"):
-        run_model.with_clusters(run_model.training_.n_frames + 1)
+        run_model.with_clusters(run_model.n_frames_ + 1)
 
 
 def test_the_cost_curves_k_means_centres_start_the_fuzzy_k_means(run_model):
@@ -167,3 +167,24 @@ def test_the_cost_curves_k_means_centres_start_the_fuzzy_k_means(run_model):
     np.testing.assert_array_equal(own.centres_, run_model.csspdm_.centres_)  # the same fit, not redone
     with pytest.raises(ParameterError, match="start must be"):
         CSSPDM(k).fit(run_model.reduced_, start=np.zeros((k + 1, 2)))
+
+
+def test_the_shape_space_at_k_is_a_fresh_fit_at_k_bit_for_bit(run, run_model):
+    space = run_model.space_
+    for k, order in ((15, 1), (25, 1), (12, 2)):
+        at = space.at(k, order=order)
+        fresh = pl.MotionModel(n_clusters=k, order=order).fit(run)
+        assert at.space_ is space and fresh.space_ is not space
+        for name in ("labels_", "cycle_", "cycle_period_frames_", "transitions_", "patch_means_", "fuzzy_centres_"):
+            np.testing.assert_array_equal(getattr(at, name), getattr(fresh, name), err_msg=name)
+        assert at.get_params() == fresh.get_params()
+    assert space.at(15) is space.at(15) is run_model.with_clusters(15)  # asked again: the same model
+    assert space.at() is run_model  # the natural k
+
+
+def test_steps_1_to_4_are_the_spaces(run_model):
+    space = run_model.space_
+    for name in ("motions_", "training_", "pdm_", "reduced_", "cost_curve_", "data_period_", "velocity_"):
+        assert getattr(run_model, name) is getattr(space, name)
+    assert run_model.with_clusters(12).space_ is space and space.natural_k_ == run_model.natural_k_
+    assert set(space.get_params()) < set(run_model.get_params())

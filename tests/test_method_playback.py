@@ -27,14 +27,14 @@ def test_cubic_curve_passes_through_the_keys_and_is_smoother():
     durations = np.full(8, 10.0)
     t = np.arange(200)
     linear = through_keys(keys, durations, t)
-    cubic = through_keys(keys, durations, t, kind="cubic")
+    cubic = through_keys(keys, durations, t, curve="cubic")
     np.testing.assert_allclose(cubic[::10][:8], keys, atol=1e-12)
     np.testing.assert_allclose(cubic[:80], cubic[80:160], atol=1e-12)  # periodic
     assert roughness(cubic, 1.0) < 0.2 * roughness(linear, 1.0)
     radius = np.linalg.norm(cubic, axis=1)
     assert np.abs(radius - 1).max() < np.abs(np.linalg.norm(linear, axis=1) - 1).max()
-    with pytest.raises(ParameterError, match="kind must be one of"):
-        through_keys(keys, durations, t, kind="quintic")
+    with pytest.raises(ParameterError, match="curve must be one of"):
+        through_keys(keys, durations, t, curve="quintic")
 
 
 def test_bone_length_error_of_a_stretched_bone():

@@ -22,7 +22,7 @@ def trial_outcomes(trials) -> list:
         kind = registry()[t].kind
         m = study.model(t)
         rows.append(outcome(m, f"{t} ({kind}), natural k"))
-        rows.append(outcome(m.with_clusters(paper.NATURAL_K[kind]), f"{t} ({kind}), the paper's k"))
+        rows.append(outcome(m.with_clusters(paper.CLUSTERS[kind]), f"{t} ({kind}), the paper's k"))
     return rows
 
 
@@ -53,8 +53,8 @@ def combined(trials, size: str = "auto") -> CombinedModel:
     height: ``size``) against each trial's own model."""
     m = MotionModel(size=size).fit([load_trial(t) for t in trials])
     parts = [study.model(t).data_period_ for t in trials]
-    return CombinedModel(tuple(trials), m.training_.n_frames, len(m.training_.lengths), int(m.chain_.counts_.sum()),
-                         tuple(round(float(s), 4) for s in m.training_.size_scale),
+    return CombinedModel(tuple(trials), m.n_frames_, len(m.sequence_lengths_), int(m.transition_counts_.sum()),
+                         tuple(round(float(s), 4) for s in m.size_scale_),
                          tuple(None if p is None else p.frames for p in parts), m.n_clusters_,
                          None if m.data_period_ is None else m.data_period_.frames, len(m.cycle_),
                          m.cycle_period_frames_, m.period_error())

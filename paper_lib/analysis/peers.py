@@ -31,7 +31,7 @@ def fit_hmm(model, n_iter: int = 50, random_state: int = 0, ridge: float = 1e-3)
     B, k = model.reduced_, model.n_clusters_
     t = B.shape[1]
     covars = []
-    for p in model.csspdm_.patches_:
+    for p in model.patches_:
         members = B[p.members]
         c = np.cov(members.T) if len(members) > t else np.zeros((t, t))
         covars.append(c + ridge * np.trace(np.cov(B.T)) / t * np.eye(t))
@@ -39,11 +39,11 @@ def fit_hmm(model, n_iter: int = 50, random_state: int = 0, ridge: float = 1e-3)
                       init_params="", params="stmc")
     hmm.startprob_ = np.full(k, 1.0 / k)
     # A small floor keeps every transition learnable; EM cannot revive an exact zero.
-    P = model.chain_.transitions_ + 1e-3
+    P = model.transitions_ + 1e-3
     hmm.transmat_ = P / P.sum(axis=1, keepdims=True)
-    hmm.means_ = model.csspdm_.means_
+    hmm.means_ = model.patch_means_
     hmm.covars_ = np.array(covars)
-    lengths = list(model.training_.lengths)
+    lengths = list(model.sequence_lengths_)
     hmm.fit(B, lengths)
     labels = hmm.predict(B, lengths)
     chain = MarkovChain.from_transitions(hmm.transmat_, occupancy=np.bincount(labels, minlength=k))
@@ -57,7 +57,7 @@ def compare(model, **options) -> dict:
     hmm, labels, chain = fit_hmm(model, **options)
     cycle = chain.dominant_cycle()
     ours_dwell = model.cycle_dwell_times()
-    hmm_dwell = chain.dwell_times()[list(cycle)] if cycle else np.array([])
+    hmm_dwell = chain.dwell_along(cycle)
     return {
         "k": model.n_clusters_,
         "ours: cycle length": len(model.cycle_),

@@ -12,7 +12,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..method import MotionModel
-from ..method.markov import SecondOrderChain
 
 
 @dataclass(frozen=True)
@@ -30,7 +29,7 @@ class Outcome:
 
 def outcome(model: MotionModel, setting: str) -> Outcome:
     data = model.data_period_.frames if model.data_period_ is not None else float("nan")
-    return Outcome(setting, model.pdm_.n_modes_, model.cost_curve_.natural_k, model.n_clusters_,
+    return Outcome(setting, model.n_modes_, model.natural_k_, model.n_clusters_,
                    len(model.cycle_), data, model.cycle_period_frames_, model.period_error(), model.frame_time_)
 
 
@@ -54,13 +53,12 @@ class OrderComparison:
 
 
 def order_comparison(model: MotionModel, ks) -> list[OrderComparison]:
-    """First- against second-order chain at each k (see :class:`OrderComparison`)."""
+    """First- against second-order chain at each k (see :class:`OrderComparison`), both on the
+    model's shape space."""
     rows = []
     for k in ks:
-        m = model.with_clusters(int(k))
-        second = SecondOrderChain(int(k)).fit(m.sequence_labels())
-        cycle2 = second.dominant_cycle()
-        rows.append(OrderComparison(int(k), len(m.cycle_), m.period_error(), len(cycle2), len(set(cycle2)),
-                                    m.period_error(m.chain_.cycle_period(cycle2)),
-                                    m.period_error(second.cycle_period(cycle2))))
+        first, second = (model.with_params(n_clusters=int(k), order=order) for order in (1, 2))
+        cycle2 = second.cycle_
+        rows.append(OrderComparison(int(k), len(first.cycle_), first.period_error(), len(cycle2), len(set(cycle2)),
+                                    first.period_error(first.cycle_period(cycle2)), second.period_error()))
     return rows

@@ -16,6 +16,8 @@ from ..data import load_trial
 from ..method import MotionModel
 
 TRIALS = {"run": ("16_35",), "run_pair": ("16_35", "16_46"), "walk": ("16_32",), "run_fast": ("16_46",)}
+#: The kind of motion of each data set: whose number of clusters the paper gives.
+KIND = {"run": "run", "run_pair": "run", "walk": "walk", "run_fast": "run"}
 LABELS = {"run": "run (16_35)", "run_pair": "run (16_35 + 16_46)", "walk": "walk (16_32)",
           "run_fast": "fast run (16_46)"}
 # The data sets the paper's figures use; "run_fast" only enters the generalisation study.
@@ -39,9 +41,8 @@ def _model(name: str, params: tuple) -> MotionModel:
     return MotionModel(**dict(params)).fit(motions(name))
 
 
-@lru_cache(maxsize=None)
 def at_k(name: str, k: int) -> MotionModel:
-    """The default model of ``name`` refitted at k clusters (e.g. the paper's k)."""
+    """The default model of ``name`` at k clusters (e.g. the paper's k), on its shape space."""
     return model(name).with_clusters(k)
 
 
@@ -73,4 +74,4 @@ def steady_poses(name: str, n_frames: int, start=None):
     the aligned frame, for side-by-side comparisons with synthesised motion."""
     m = model(name)
     s = m.gait_onset() if start is None else start
-    return m.training_.to_poses(m.training_.X[s:s + n_frames])
+    return m.training_poses()[s:s + n_frames]

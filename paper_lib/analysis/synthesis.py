@@ -23,7 +23,16 @@ from .._atomic import atomic_path
 from ..data.bvh_writer import write_bvh
 from ..errors import ParameterError
 from ..method.periods import data_period, mean_return_time, min_period_frames
-from ..method.playback import KINDS, roughness
+from ..method.playback import CURVES, roughness
+
+
+#: Seconds of synthesised motion the synthesis notebook measures (several strides of each gait).
+DEMO_SECONDS = 10.0
+
+
+def demo_frames(model) -> int:
+    """:data:`DEMO_SECONDS` of the model's frames."""
+    return int(round(DEMO_SECONDS / model.frame_time_))
 
 
 @dataclass(frozen=True)
@@ -54,7 +63,7 @@ def evaluate(model, n_frames: int, modes=("cycle", "sample"), return_factor: int
     rows = []
     for mode in modes:
         raw = model.synthesize(n_frames, mode=mode, project=False)
-        projected = model.csspdm_.closest_allowable(raw)[0]
+        projected = model.closest_allowable(raw)[0]
         before, after = model.deformity(raw), model.deformity(projected)
         rows.append(SynthesisCheck(
             mode, model.data_period_.frames, model.cycle_period_frames_,
@@ -64,14 +73,14 @@ def evaluate(model, n_frames: int, modes=("cycle", "sample"), return_factor: int
     return rows
 
 
-def smoothness(model, n_cycles: int = 2, kinds=KINDS) -> dict:
+def smoothness(model, n_cycles: int = 2, curves=CURVES) -> dict:
     """Roughness (mean squared acceleration, reduced units per s^2) and deformity of the
-    projected cycle played with each curve through the key frames, by kind."""
+    projected cycle played with each curve through the key frames, by curve."""
     n = n_cycles * int(model.cycle_period_frames_)
     out = {}
-    for kind in kinds:
-        B = model.synthesize(n, kind=kind)
-        out[kind] = {"roughness": roughness(B, model.frame_time_), **model.deformity(B)}
+    for curve in curves:
+        B = model.synthesize(n, curve=curve)
+        out[curve] = {"roughness": roughness(B, model.frame_time_), **model.deformity(B)}
     return out
 
 
@@ -116,11 +125,11 @@ def variation(model, n_frames: int, random_state: int = 0) -> list[VariationChec
     how much joint positions vary at the same phase, and how far the poses are from rigid
     bodies and from the model. Synthesised frames are given the phase of their nearest patch."""
     height = body_height(model)
-    train = model.training_.to_poses(model.training_.X)
+    train = model.training_poses()
     rows = [("training frames", train, model.labels_, model.reduced_)]
     for label, vary in (("sampled, patch means", False), ("sampled, patch variation", True)):
         B = model.synthesize(n_frames, mode="sample", random_state=random_state, variation=vary)
-        rows.append((label, model.poses(B), model.csspdm_.closest_allowable(B)[1], B))
+        rows.append((label, model.poses(B), model.closest_allowable(B)[1], B))
     out = []
     for label, poses, labels, B in rows:
         spread = phase_spread(model, poses, labels)
@@ -190,5 +199,5 @@ def key_frames_against_centres(model) -> float:
     cycle = list(model.cycle_)
     if not cycle:
         return float("nan")
-    means, centres = model.poses(model.key_frames()), model.poses(model.csspdm_.centres_[cycle])
+    means, centres = model.poses(model.key_frames()), model.poses(model.fuzzy_centres_[cycle])
     return float(np.linalg.norm(means - centres, axis=2).mean() / body_height(model))

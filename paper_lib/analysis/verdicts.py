@@ -8,6 +8,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
+import numpy as np
+
 from .. import paper
 from ..data import load_trial, registry
 from . import claims, study
@@ -42,8 +44,7 @@ class Matrix:
         out = {"1b": {}, "2b": {}}
 
         def combine(per_seed):
-            each = [c.verdict for c in per_seed]
-            return (each[0] if len(set(each)) == 1 else claims.UNSTABLE, each, per_seed[0])
+            return (*claims.unanimous(per_seed), per_seed[0])
 
         out["1b"]["natural_k"] = combine([claims.walk_needs_more(
             {t: self.judged[t][i].k["natural_k"] for t in walks},
@@ -77,6 +78,14 @@ def run(trials=None, seeds=claims.SEEDS, n_jobs=None, **params) -> Matrix:
     return Matrix(trials, kinds, tuple(seeds), judged, stable)
 
 
+def seed_spread(matrix: Matrix, trial: str, claim: str, k_name: str, figure: str):
+    """(mean, standard deviation, seeds) of one of a claim's figures over the seeds that could
+    measure it, or None when none could."""
+    values = [jd.claims[claim][k_name].figures.get(figure) for jd in matrix.judged[trial]]
+    values = [v for v in values if v is not None]
+    return (float(np.mean(values)), float(np.std(values)), len(values)) if values else None
+
+
 @dataclass(frozen=True)
 class Calibration:
     """The gain rule's tolerances that reproduce the paper's k on one trial at one variance kept."""
@@ -95,10 +104,10 @@ def calibrations(trials, variances=(0.95, 0.99)) -> list[Calibration]:
     variance kept, the tolerances at which the gain rule gives the paper's k."""
     rows = []
     for t in trials:
-        k = paper.NATURAL_K[registry()[t].kind]
+        k = paper.CLUSTERS[registry()[t].kind]
         for v in variances:
             m = study.model(t, variance_kept=v)
-            rows.append(Calibration(t, v, m.pdm_.n_modes_, m.cost_curve_.natural_k, k,
+            rows.append(Calibration(t, v, m.n_modes_, m.natural_k_, k,
                                     claims.calibration(m.cost_curve_, k), m.period_error()))
     return rows
 

@@ -11,6 +11,14 @@ in ``dead_ends_`` together with states that have self-transitions only. The high
 probability path moves from state i to argmax_{j != i} p_ij (ties go to the lower index);
 self-transitions are ignored, or the chain would never move. From a dead end there is no
 move, and the path stops there.
+
+Both chains of the model, :class:`MarkovChain` (the paper's, order 1) and
+:class:`SecondOrderChain` (beyond the paper), answer the same questions, which is all the
+model, the claims and the figures ask of a chain: :meth:`~MarkovChain.dominant_cycle`,
+:meth:`~MarkovChain.cycles` (every cycle and the starts whose walks end on it),
+:meth:`~MarkovChain.paths` and :meth:`~MarkovChain.path_from` (the argmax walk from every
+start, or from one cluster), :meth:`~MarkovChain.dwell_along` (expected frames per visit of
+each cluster round a cycle), :meth:`~MarkovChain.cycle_period` and ``dead_ends_``.
 """
 
 from __future__ import annotations
@@ -67,7 +75,35 @@ def most_common_cycle(cycles) -> tuple[int, ...]:
     return max(counts, key=lambda c: (counts[c], len(c), tuple(-x for x in c)))
 
 
-class MarkovChain:
+class _Walks:
+    """What both chains derive from their argmax walks (see the module docstring)."""
+
+    def paths(self) -> list[ProbablePath]:
+        raise NotImplementedError
+
+    def dwell_along(self, cycle) -> np.ndarray:
+        raise NotImplementedError
+
+    def cycles(self) -> dict:
+        """Every cycle the walks from every start end on, written from its lowest state, with
+        the starts whose walks end on it: {cycle: starts}."""
+        basins = {}
+        for p in self.paths():
+            if p.cycle:
+                basins.setdefault(canonical_cycle(p.cycle), []).append(p.start)
+        return {c: tuple(dict.fromkeys(s)) for c, s in basins.items()}
+
+    def dominant_cycle(self) -> tuple[int, ...]:
+        """The cycle most starts lead to (ties: the longer cycle), written from the state of
+        the lowest id. Empty when every walk ends in a dead end."""
+        return most_common_cycle(p.cycle for p in self.paths())
+
+    def cycle_period(self, cycle) -> float:
+        """Expected frames to go once round the cycle: the sum of its dwell times."""
+        return float(self.dwell_along(cycle).sum()) if len(cycle) else float("nan")
+
+
+class MarkovChain(_Walks):
     """First-order Markov chain over ``n_states`` cluster labels.
 
     Attributes
@@ -146,35 +182,25 @@ class MarkovChain:
         k = seen[state]
         return ProbablePath(start, tuple(order[:k]), tuple(order[k:]))
 
+    def path_from(self, state: int) -> ProbablePath:
+        """The argmax walk from one cluster (:meth:`highest_probability_path`)."""
+        return self.highest_probability_path(state)
+
     def paths(self, starts=None) -> list[ProbablePath]:
-        """Paths from every occupied state (or from ``starts``)."""
+        """Walks from every occupied state (or from ``starts``)."""
         if starts is None:
             starts = np.flatnonzero(self.occupancy_ > 0)
         return [self.highest_probability_path(int(s)) for s in starts]
 
-    def cycles(self) -> dict:
-        """Every cycle the paths from the occupied states end on, written from its lowest state,
-        with the starts whose paths end on it: {cycle: starts}."""
-        basins = {}
-        for p in self.paths():
-            if p.cycle:
-                basins.setdefault(canonical_cycle(p.cycle), []).append(p.start)
-        return {c: tuple(s) for c, s in basins.items()}
-
-    def dominant_cycle(self) -> tuple[int, ...]:
-        """The cycle most occupied states lead to (ties: the longer cycle), written from the
-        state of the lowest id. Empty when every path ends in a dead end."""
-        return most_common_cycle(p.cycle for p in self.paths())
-
-    def cycle_period(self, cycle) -> float:
-        """Expected frames to go once round the cycle: the sum of its dwell times."""
-        return float(self.dwell_times()[list(cycle)].sum()) if len(cycle) else float("nan")
+    def dwell_along(self, cycle) -> np.ndarray:
+        """Expected frames per visit, 1 / (1 - p_ii), of each cluster round ``cycle``."""
+        return self.dwell_times()[list(cycle)]
 
     def cycle_order(self, cycle) -> np.ndarray:
         """A permutation of the states: the cycle in order, then every other state by id.
         Reorders the transition matrix so the cycle shows as a band beside the diagonal."""
-        rest = [s for s in range(self.n_states) if s not in set(cycle)]
-        return np.array(list(cycle) + rest, dtype=int)
+        first = list(dict.fromkeys(int(s) for s in cycle))  # an order-2 cycle may pass a cluster twice
+        return np.array(first + [s for s in range(self.n_states) if s not in set(first)], dtype=int)
 
     def sample(self, n_frames: int, start: int, random_state: int = 0) -> np.ndarray:
         """A random label sequence from the chain; dwell times are geometric with mean
@@ -191,7 +217,7 @@ class MarkovChain:
         return out
 
 
-class SecondOrderChain:
+class SecondOrderChain(_Walks):
     """An order-2 chain over the jumps between clusters: beyond the paper, which defines
     order-n Markov processes (section 3.4) but uses order 1.
 
@@ -206,40 +232,42 @@ class SecondOrderChain:
     is cut short, so both are left out). A cluster shared by two phases of the motion (the
     standing start and the steady walk, say) then gets the right dwell in each.
 
+    Its walks start from every observed jump (a, b), the start being b; the walk from a
+    cluster (:meth:`path_from`) starts from the jump into it seen most often.
+
     Attributes: ``counts_``, a dict {(a, b): {c: count}} of observed jumps a -> b -> c;
-    ``dwell_``, a dict {(a, b): mean frames in b after entering it from a}.
+    ``entries_``, a dict {(a, b): count} of the jumps a -> b; ``dwell_``, a dict {(a, b): mean
+    frames in b after entering it from a}; ``dead_ends_``, the clusters where a walk stops.
     """
 
     def __init__(self, n_states: int):
         self.n_states = n_states
-
-    @staticmethod
-    def jumps(labels) -> np.ndarray:
-        return runs(labels)[0]
 
     def fit(self, sequences) -> "SecondOrderChain":
         check_range("n_states", self.n_states, 1, integer=True)
         if isinstance(sequences, np.ndarray) and sequences.ndim == 1:
             sequences = [sequences]
         counts: dict = {}
+        entries: dict = {}
         frames: dict = {}
         for s in sequences:
             j, length = runs(s)
+            for a, b in zip(j[:-1], j[1:]):
+                entries[(int(a), int(b))] = entries.get((int(a), int(b)), 0) + 1
             for a, b, c in zip(j[:-2], j[1:-1], j[2:]):
                 row = counts.setdefault((int(a), int(b)), {})
                 row[int(c)] = row.get(int(c), 0) + 1
             for i in range(1, len(j) - 1):
                 frames.setdefault((int(j[i - 1]), int(j[i])), []).append(int(length[i]))
         self.counts_ = counts
+        self.entries_ = entries
         self.dwell_ = {pair: float(np.mean(v)) for pair, v in frames.items()}
+        self.dead_ends_ = tuple(sorted({p.dead_end for p in self.paths() if p.dead_end is not None}))
         return self
 
-    def cycle_period(self, cycle) -> float:
-        """Expected frames once round a cycle of :meth:`dominant_cycle`, each cluster timed by
-        the context it is entered from."""
-        if not len(cycle):
-            return float("nan")
-        return float(sum(self.dwell_[(cycle[i - 1], cycle[i])] for i in range(len(cycle))))
+    def dwell_along(self, cycle) -> np.ndarray:
+        """Mean frames in each cluster round ``cycle``, timed by the cluster it is entered from."""
+        return np.array([self.dwell_[(cycle[i - 1], cycle[i])] for i in range(len(cycle))])
 
     def next_state(self, a: int, b: int) -> int | None:
         """The most frequent c after (a, b) (ties: lowest c), or None if (a, b) was never left."""
@@ -263,6 +291,31 @@ class SecondOrderChain:
         k = seen[pair]
         return ProbablePath(b, tuple(p[1] for p in order[:k]), tuple(p[1] for p in order[k:]))
 
-    def dominant_cycle(self) -> tuple[int, ...]:
-        """The cycle most observed jumps lead to (ties: the longer), from its lowest state."""
-        return most_common_cycle(self.highest_probability_path(a, b).cycle for a, b in sorted(self.counts_))
+    def paths(self) -> list[ProbablePath]:
+        """Walks from every observed jump a -> b (its start is b), in the order of the jumps."""
+        return [self.highest_probability_path(a, b) for a, b in sorted(self.entries_)]
+
+    def path_from(self, state: int) -> ProbablePath:
+        """The walk from ``state``, entered by the jump into it seen most often (ties: from the
+        lowest cluster); a cluster never jumped into (a sequence's first) starts from its most
+        frequent jump out; one never left is a dead end."""
+        into = [(n, a) for (a, b), n in self.entries_.items() if b == state]
+        if into:
+            a = min(into, key=lambda x: (-x[0], x[1]))[1]
+            return self.highest_probability_path(a, state)
+        out = [(n, c) for (b, c), n in self.entries_.items() if b == state]
+        if not out:
+            return ProbablePath(state, (state,), (), dead_end=state)
+        p = self.highest_probability_path(state, min(out, key=lambda x: (-x[0], x[1]))[1])
+        return ProbablePath(state, (state,) + p.transient, p.cycle, p.dead_end)
+
+
+#: The chains by order: the paper's and the one beyond it, with one interface (module docstring).
+CHAINS = {1: MarkovChain, 2: SecondOrderChain}
+
+
+def chain_of_order(order: int, n_states: int):
+    """An unfitted chain of ``order`` (1 or 2) over ``n_states`` clusters."""
+    if order not in CHAINS or isinstance(order, bool):
+        raise ParameterError(f"order must be one of {', '.join(map(str, CHAINS))}; got {order!r}")
+    return CHAINS[order](n_states)

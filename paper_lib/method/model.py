@@ -1,14 +1,15 @@
 """The whole method in one estimator: the CSSPDM with temporal constraints (sections 2-3.4).
 
-``MotionModel().fit(motions)`` runs steps 1-8: shape matrix and alignment, linear PDM,
-k-means cost curve and natural k, fuzzy k-means patches, the Markov chain over clusters,
-its highest-probability cycle, and the data and model periods. Every choice the paper leaves
-open is a parameter here with a documented default.
+``MotionModel().fit(motions)`` runs steps 1-8: it fits the shape space (steps 1-4, which do
+not depend on k: :class:`~paper_lib.method.space.ShapeSpace`) and builds the model at k on it
+(steps 5-7: fuzzy k-means patches, the Markov chain over clusters, its highest-probability
+cycle and its period; :meth:`ShapeSpace.at <paper_lib.method.space.ShapeSpace.at>`). Every
+choice the paper leaves open is a parameter here with a documented default.
 
 A fitted model is also the one face the analyses, figures and command line use: the
-skeleton it was trained on (:attr:`~MotionModel.body_`), its key frames and their dwell
-times, the period error, new motion (:meth:`~MotionModel.synthesize`) and the deformity of
-any frames.
+skeleton it was trained on (:attr:`~MotionModel.body_`), the linear PDM's modes, the patches,
+the chain and its cycles, the key frames and their dwell times, the period error, new motion
+(:meth:`~MotionModel.synthesize`) and the deformity of any frames.
 """
 
 from __future__ import annotations
@@ -17,33 +18,18 @@ import numpy as np
 from threadpoolctl import threadpool_limits
 
 from .. import paper
-from .._validation import check_range
+from .._validation import check_range, param_names
 from ..data.bvh import Motion
 from ..errors import ParameterError
-from .clustering import cost_curve
 from .csspdm import CSSPDM
-from .markov import MarkovChain, SecondOrderChain, runs
-from .pdm import LinearPDM
-from .periods import data_period, gait_onset, min_period_frames
-from .playback import KINDS, bone_length_error, through_keys
-from .shapes import shape_matrix
+from .markov import MarkovChain, chain_of_order, runs
+from .periods import gait_onset
+from .playback import CURVES, bone_length_error, through_keys
+from .space import ShapeSpace
 
 SYNTHESIS_MODES = ("cycle", "sample")
-# Fitted by steps 1-4 and shared, read-only, by every refit at another k (with_clusters).
-_STEPS_1_TO_4 = ("motions_", "frame_time_", "velocity_", "training_", "pdm_", "reduced_", "cost_curve_",
-                 "data_period_")
-_STEP_5_TO_7_PARAMS = ("n_clusters", "fuzziness", "patch_variance_kept", "order")
-
-
-def _mean_velocity(motions) -> np.ndarray:
-    """The root's mean horizontal velocity (3,) in length units per second, y = 0, in steady
-    gait: its displacement from the gait onset to the last frame over the time taken, pooled
-    over the motions (a standing start would slow a synthesised steady walk down)."""
-    onsets = [min(gait_onset(m), m.n_frames - 2) for m in motions]
-    moved = sum(m.positions[-1, 0] - m.positions[s, 0] for m, s in zip(motions, onsets))
-    seconds = sum((m.n_frames - 1 - s) * m.frame_time for m, s in zip(motions, onsets))
-    v = moved / seconds if seconds > 0 else np.zeros(3)
-    return np.array([v[0], 0.0, v[2]])
+#: The parameters of steps 5-7 (the rest are the shape space's: steps 1-4).
+STEP_5_TO_7_PARAMS = ("n_clusters", "fuzziness", "patch_variance_kept", "order")
 
 
 class MotionModel:
@@ -82,25 +68,30 @@ class MotionModel:
         paper's; 2 predicts the next cluster from the last two (beyond the paper:
         :class:`~paper_lib.method.markov.SecondOrderChain`), which follows a gait loop that
         crosses itself, each cluster timed by the cluster it is entered from. ``chain_`` is
-        the first-order chain either way (Figure 9); ``chain2_`` the second-order one.
-    n_jobs : int or None, default None
+        the chain of this order; ``transitions_`` the first-order matrix p_ij either way
+        (Figure 9).
+    n_jobs : int or None, default 1
         Worker processes for the cost-curve sweep (None: one per available core). The
-        results are bit-identical for every value.
+        results are bit-identical for every value; starting workers costs more than one
+        sweep of a few thousand frames takes, so one fit runs in its own process.
     progress : bool, default False
         Show a progress bar for the cost-curve sweep.
 
     Attributes (after fit)
     ----------------------
+    space_ (the shape space of steps 1-4, shared by every model at another k), and from it
     motions_, body_ (the first motion's skeleton: names, parents, bone lengths), template_
     (the first motion: skeleton and rest pose of BVH exports), velocity_ (the root's mean
     horizontal velocity in steady gait, units per second), training_, pdm_, reduced_ (N, t),
-    cost_curve_, n_clusters_, csspdm_, labels_ (N,), chain_, cycle_, cycle_period_frames_,
-    data_period_ (None when the reduced trajectory shows no period), frame_time_.
+    cost_curve_, natural_k_, data_period_ (None when the reduced trajectory shows no period),
+    frame_time_; steps 5-7: n_clusters_, csspdm_, labels_ (N,), chain_ (of the model's order),
+    transitions_ and occupancy_ (the first-order chain over frames), cycle_,
+    cycle_period_frames_.
     """
 
     def __init__(self, alignment="root-horizontal", variance_kept=0.95, size="auto", n_clusters=None, k_max=40,
                  rule="gain", tol=0.01, fuzziness=2.0, bound=paper.BOUND, patch_variance_kept=1.0, n_init=10,
-                 random_state=0, fps=None, order=1, n_jobs=None, progress=False):
+                 random_state=0, fps=None, order=1, n_jobs=1, progress=False):
         self.alignment = alignment
         self.variance_kept = variance_kept
         self.size = size
@@ -120,90 +111,105 @@ class MotionModel:
 
     def get_params(self) -> dict:
         """The constructor's parameters, as scikit-learn's estimators give them."""
-        return {name: getattr(self, name) for name in (
-            "alignment", "variance_kept", "size", "n_clusters", "k_max", "rule", "tol", "fuzziness", "bound",
-            "patch_variance_kept", "n_init", "random_state", "fps", "order", "n_jobs", "progress")}
+        return {name: getattr(self, name) for name in param_names(MotionModel)}
 
-    def _check_clusters(self, n_frames: int):
+    def _check_steps_5_to_7(self, n_frames: int | None = None):
         """The parameters of steps 5-7 that are checked before anything is fitted."""
         if self.order not in (1, 2) or isinstance(self.order, bool):
             raise ParameterError(f"order must be 1 or 2; got {self.order!r}")
         if self.n_clusters is not None:
             check_range("n_clusters", self.n_clusters, 1, integer=True)
-            if self.n_clusters > n_frames:
+            if n_frames is not None and self.n_clusters > n_frames:
                 raise ParameterError(f"n_clusters={self.n_clusters} is larger than the number of frames ({n_frames})")
 
     def fit(self, motions) -> "MotionModel":
-        motions = [motions] if isinstance(motions, Motion) else list(motions)
-        if not motions:
-            raise ParameterError("MotionModel.fit needs at least one motion")
-        if self.fps is not None:
-            motions = [m.resample(self.fps) for m in motions]
-        rates = {round(m.frame_time, 9) for m in motions}
-        if len(rates) != 1:
-            raise ParameterError(f"all motions must share one frame rate (pass fps=...); got frame times {sorted(rates)}")
-        self._check_clusters(sum(m.n_frames for m in motions))
-        # One thread for every linear-algebra step: small problems, and results that do not
-        # depend on how many threads were free (the sweep parallelises across k instead).
-        with threadpool_limits(1):
-            self.motions_ = tuple(motions)
-            self.frame_time_ = motions[0].frame_time
-            self.velocity_ = _mean_velocity(motions)
-            self.training_ = shape_matrix(motions, self.alignment, size=self.size)
-            self.pdm_ = LinearPDM(self.variance_kept, self.bound).fit(self.training_.X)
-            self.reduced_ = self.pdm_.project(self.training_.X)
-            # No more clusters than distinct frames (an exactly repeating motion has fewer),
-            # frames within 1e-9 of the data's extent counting as one.
-            scale = np.abs(self.reduced_).max() or 1.0
-            k_max = min(self.k_max, len(np.unique(np.round(self.reduced_ / scale, 9), axis=0)))
-            self.cost_curve_ = cost_curve(self.reduced_, k_max, self.n_init, self.random_state, self.rule,
-                                          self.tol, self.progress, self.n_jobs)
-            try:
-                self.data_period_ = data_period(self.training_.split(self.reduced_),
-                                                min_period=min_period_frames(self.frame_time_))
-            except ParameterError:  # not periodic in shape space (e.g. unaligned travel): no period
-                self.data_period_ = None
-        return self._fit_clusters()
+        """Steps 1-4 (a new :class:`~paper_lib.method.space.ShapeSpace`), then 5-7 on it."""
+        self._check_steps_5_to_7()
+        space = ShapeSpace(**{name: getattr(self, name) for name in param_names(ShapeSpace)}).fit(motions)
+        return self._fit_at(space)
 
-    def _fit_clusters(self) -> "MotionModel":
-        """Steps 5-7 at ``n_clusters`` (None: the natural k): patches, Markov chain, cycle and
-        its period."""
-        self.n_clusters_ = self.cost_curve_.natural_k if self.n_clusters is None else int(self.n_clusters)
-        centres = self.cost_curve_.centres
+    def _fit_at(self, space: ShapeSpace) -> "MotionModel":
+        """Steps 5-7 on a fitted shape space at ``n_clusters`` (None: the natural k): patches,
+        Markov chain, cycle and its period."""
+        self._check_steps_5_to_7(space.training_.n_frames)
+        self.space_ = space
+        self.n_clusters_ = space.natural_k_ if self.n_clusters is None else int(self.n_clusters)
+        centres = space.cost_curve_.centres
         start = centres[self.n_clusters_ - 1] if self.n_clusters_ <= len(centres) else None
         self.csspdm_ = CSSPDM(self.n_clusters_, self.fuzziness, self.bound, self.patch_variance_kept,
                               n_init=self.n_init, random_state=self.random_state).fit(self.reduced_, start)
         self.labels_ = self.csspdm_.labels_
-        self.chain_ = MarkovChain(self.n_clusters_).fit(self.sequence_labels())
-        if self.order == 2:
-            self.chain2_ = SecondOrderChain(self.n_clusters_).fit(self.sequence_labels())
-            self.cycle_ = self.chain2_.dominant_cycle()
-            self.cycle_period_frames_ = self.chain2_.cycle_period(self.cycle_)
-        else:
-            self.cycle_ = self.chain_.dominant_cycle()
-            self.cycle_period_frames_ = self.chain_.cycle_period(self.cycle_)
+        self.chain_ = chain_of_order(self.order, self.n_clusters_).fit(self.sequence_labels())
+        self._frames_chain = MarkovChain(self.n_clusters_).fit(self.sequence_labels())
+        self.cycle_ = self.chain_.dominant_cycle()
+        self.cycle_period_frames_ = self.chain_.cycle_period(self.cycle_)
+        space._keep(self)
         return self
 
     def with_params(self, **params) -> "MotionModel":
-        """A new model with some of the parameters of steps 5-7 changed (``n_clusters``,
-        ``fuzziness``, ``patch_variance_kept``, ``order``): steps 1-4 (PDM, cost curve, data
-        period) are taken from this fit, steps 5-7 refitted. This model is left as it is."""
-        if not hasattr(self, "cost_curve_"):
+        """The model with some of the parameters of steps 5-7 changed (``n_clusters``,
+        ``fuzziness``, ``patch_variance_kept``, ``order``) on the same shape space
+        (:meth:`ShapeSpace.at <paper_lib.method.space.ShapeSpace.at>`): steps 1-4 are not
+        refitted, and this model is left as it is."""
+        if not hasattr(self, "space_"):
             raise ParameterError("with_params needs a fitted model: call fit first")
-        other_steps = sorted(set(params) - set(_STEP_5_TO_7_PARAMS))
+        other_steps = sorted(set(params) - set(STEP_5_TO_7_PARAMS))
         if other_steps:
-            raise ParameterError(f"with_params changes only {', '.join(_STEP_5_TO_7_PARAMS)}; refit for "
+            raise ParameterError(f"with_params changes only {', '.join(STEP_5_TO_7_PARAMS)}; refit for "
                                  f"{', '.join(other_steps)}")
-        other = MotionModel(**{**self.get_params(), **params})
-        other._check_clusters(self.training_.n_frames)
-        for name in _STEPS_1_TO_4:
-            setattr(other, name, getattr(self, name))
-        return other._fit_clusters()
+        merged = {name: getattr(self, name) for name in STEP_5_TO_7_PARAMS} | params
+        return self.space_.at(merged.pop("n_clusters"), **merged)
 
     def with_clusters(self, k: int) -> "MotionModel":
-        """A new model at k clusters (:meth:`with_params` with ``n_clusters=k``)."""
+        """The model at k clusters (:meth:`with_params` with ``n_clusters=k``)."""
         check_range("k", k, 1, integer=True)
         return self.with_params(n_clusters=int(k))
+
+    # --- steps 1-4: the shape space ------------------------------------------------------
+
+    motions_ = property(lambda self: self.space_.motions_, doc="The training motions (resampled when fps is set).")
+    frame_time_ = property(lambda self: self.space_.frame_time_, doc="Seconds per frame.")
+    velocity_ = property(lambda self: self.space_.velocity_, doc="The root's mean horizontal velocity in steady gait.")
+    training_ = property(lambda self: self.space_.training_, doc="The training set of aligned shape vectors.")
+    pdm_ = property(lambda self: self.space_.pdm_, doc="The linear PDM.")
+    reduced_ = property(lambda self: self.space_.reduced_, doc="The training frames in the PDM's modes (N, t).")
+    cost_curve_ = property(lambda self: self.space_.cost_curve_, doc="The k-means cost curve.")
+    natural_k_ = property(lambda self: self.space_.natural_k_, doc="The natural k of the cost curve's rule.")
+    data_period_ = property(lambda self: self.space_.data_period_, doc="The data's own period (None: none).")
+
+    @property
+    def n_modes_(self) -> int:
+        """Modes t kept by the linear PDM."""
+        return int(self.pdm_.n_modes_)
+
+    @property
+    def variance_explained_(self) -> float:
+        """The fraction of the variance the linear PDM's kept modes explain."""
+        return float(self.pdm_.explained_variance_ratio_)
+
+    @property
+    def spectrum_(self) -> np.ndarray:
+        """The linear PDM's eigenvalues, every mode (the first n_modes_ are kept)."""
+        return self.pdm_.spectrum_
+
+    @property
+    def n_frames_(self) -> int:
+        """Training frames, over all sequences."""
+        return int(self.training_.n_frames)
+
+    @property
+    def sequence_lengths_(self) -> tuple[int, ...]:
+        """Frames of each training sequence."""
+        return tuple(int(n) for n in self.training_.lengths)
+
+    @property
+    def size_scale_(self) -> np.ndarray:
+        """The factor each training sequence was scaled by (size normalisation)."""
+        return self.training_.size_scale
+
+    def training_poses(self) -> np.ndarray:
+        """Every training frame as a pose (N, J, 3) in the aligned frame."""
+        return self.training_.to_poses(self.training_.X)
 
     @property
     def template_(self) -> Motion:
@@ -215,7 +221,63 @@ class MotionModel:
         """The first training motion's joints: names, parents, bone lengths."""
         return self.motions_[0].body
 
-    # --- periods ------------------------------------------------------------------------
+    # --- steps 5-7: patches, chain, cycle ------------------------------------------------
+
+    @property
+    def patches_(self) -> tuple:
+        """The CSSPDM's patches (:class:`~paper_lib.method.csspdm.Patch`), one per cluster."""
+        return self.csspdm_.patches_
+
+    @property
+    def patch_means_(self) -> np.ndarray:
+        """The patch means (k, t), where the key frames are taken from."""
+        return self.csspdm_.means_
+
+    @property
+    def fuzzy_centres_(self) -> np.ndarray:
+        """The fuzzy k-means centres (k, t): the other reading of the paper's "cluster means"."""
+        return self.csspdm_.centres_
+
+    @property
+    def transitions_(self) -> np.ndarray:
+        """The first-order transition matrix p_ij over frames (Figure 9), whatever the order."""
+        return self._frames_chain.transitions_
+
+    @property
+    def occupancy_(self) -> np.ndarray:
+        """Frames spent in each cluster."""
+        return self._frames_chain.occupancy_
+
+    @property
+    def transition_counts_(self) -> np.ndarray:
+        """Transitions counted between consecutive frames (within sequences)."""
+        return self._frames_chain.counts_
+
+    def cycles(self) -> dict:
+        """Every cycle of the model's chain, with the starts whose walks end on it (see
+        :class:`~paper_lib.method.markov.MarkovChain`)."""
+        return self.chain_.cycles()
+
+    def cycle_period(self, cycle) -> float:
+        """Expected frames once round any cycle of the model's chain (the sum of its dwell times)."""
+        return self.chain_.cycle_period(cycle)
+
+    def paths(self) -> list:
+        """The chain's argmax walk from every start."""
+        return self.chain_.paths()
+
+    def path_from(self, cluster: int):
+        """The chain's argmax walk from one cluster."""
+        return self.chain_.path_from(int(cluster))
+
+    def cycle_order(self) -> np.ndarray:
+        """The clusters in the cycle's order, then every other by id: the transition matrix
+        reordered so the cycle shows as a band beside the diagonal."""
+        return self._frames_chain.cycle_order(self.cycle_)
+
+    def reduced_sequences(self) -> list[np.ndarray]:
+        """The reduced training frames, one array per training sequence."""
+        return self.training_.split(self.reduced_)
 
     def sequence_labels(self) -> list[np.ndarray]:
         """The cluster label of every frame, one array per training sequence."""
@@ -228,10 +290,7 @@ class MotionModel:
     def cycle_dwell_times(self) -> np.ndarray:
         """Expected frames per visit of each cluster on the cycle, in order: 1 / (1 - p_ii), or
         with ``order=2`` the mean frames in a cluster entered from the one before it."""
-        c = list(self.cycle_)
-        if self.order == 2:
-            return np.array([self.chain2_.dwell_[(c[i - 1], c[i])] for i in range(len(c))])
-        return self.chain_.dwell_times()[c]
+        return self.chain_.dwell_along(self.cycle_)
 
     def period_error(self, period_frames: float | None = None) -> float:
         """(period - data period) / data period, for the cycle's period or a given one (e.g.
@@ -245,7 +304,7 @@ class MotionModel:
 
     def key_frames(self) -> np.ndarray:
         """The cycle's key frames (patch means, in order) as reduced coordinates (len(cycle), t)."""
-        return self.csspdm_.means_[list(self.cycle_)]
+        return self.patch_means_[list(self.cycle_)]
 
     def poses(self, B) -> np.ndarray:
         """Reduced coordinates back to (n, J, 3) poses in the aligned frame."""
@@ -254,17 +313,17 @@ class MotionModel:
     def sample_labels(self, n_frames: int, random_state: int = 0) -> np.ndarray:
         """A label sequence sampled from the chain, starting on the cycle's first state (or,
         when the chain has no cycle, on its most occupied state)."""
-        start = self.cycle_[0] if self.cycle_ else int(np.argmax(self.chain_.occupancy_))
-        return self.chain_.sample(n_frames, start=start, random_state=random_state)
+        start = self.cycle_[0] if self.cycle_ else int(np.argmax(self.occupancy_))
+        return self._frames_chain.sample(n_frames, start=start, random_state=random_state)
 
-    def synthesize(self, n_frames: int | None = None, mode: str = "cycle", kind: str = "linear",
+    def synthesize(self, n_frames: int | None = None, mode: str = "cycle", curve: str = "linear",
                    project: bool = True, random_state: int = 0, variation: bool = False) -> np.ndarray:
         """New motion as reduced coordinates (n_frames, t); :meth:`poses` turns it into joints.
 
         ``mode="cycle"``: the highest-probability cycle, key frames held for their dwell times,
         repeated (by default one pass: the cycle's period, rounded); ``mode="sample"``: a label
         sequence sampled from the chain, the visited patch means held for the sampled
-        durations. ``kind``: straight lines between key frames (the paper's playback) or a
+        durations. ``curve``: straight lines between key frames (the paper's playback) or a
         cubic spline (see :func:`~paper_lib.method.playback.through_keys`). ``project``: move
         each frame to its closest allowable shape (section 3.4).
 
@@ -276,8 +335,8 @@ class MotionModel:
         and a periodic motion; the sample mode works on any model."""
         if mode not in SYNTHESIS_MODES:
             raise ParameterError(f"mode must be one of {', '.join(SYNTHESIS_MODES)}; got {mode!r}")
-        if kind not in KINDS:
-            raise ParameterError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
+        if curve not in CURVES:
+            raise ParameterError(f"curve must be one of {', '.join(CURVES)}; got {curve!r}")
         if mode == "cycle":
             self._require_cycle()
         if variation and mode != "sample":
@@ -288,13 +347,13 @@ class MotionModel:
         check_range("n_frames", n, 1, integer=True)
         times = np.arange(n)
         if mode == "cycle":
-            B = through_keys(self.key_frames(), self.cycle_dwell_times(), times, closed=True, kind=kind)
+            B = through_keys(self.key_frames(), self.cycle_dwell_times(), times, closed=True, curve=curve)
         else:
             visited, frames = runs(self.sample_labels(n, random_state))
             keys = self.csspdm_.means_[visited]
             if variation:
                 keys = keys + self._patch_variation(visited, random_state)
-            B = through_keys(keys, frames, times, closed=False, kind=kind)
+            B = through_keys(keys, frames, times, closed=False, curve=curve)
         return self.csspdm_.closest_allowable(B)[0] if project else B
 
     def _patch_variation(self, visited, random_state) -> np.ndarray:
@@ -333,6 +392,18 @@ class MotionModel:
         """Mean relative bone-length error of each pose (n, J, 3) against the training skeleton."""
         return bone_length_error(poses, self.body_.parents, self.body_.bone_lengths)
 
+    def closest_allowable(self, B):
+        """(the closest allowable shape of each row of B, the patch it lies in) (section 3.4)."""
+        return self.csspdm_.closest_allowable(B)
+
+    def distance_to_model(self, B) -> np.ndarray:
+        """Distance from each row of B to its closest allowable shape (0 inside a patch)."""
+        return self.csspdm_.distance_to_model(B)
+
+    def is_allowable(self, B, atol: float = 1e-9) -> np.ndarray:
+        """Whether each row of B lies in some patch (within ``atol``)."""
+        return self.csspdm_.is_allowable(B, atol)
+
     def deformity(self, B) -> dict:
         """Mean bone-length error (relative) and mean distance to the nearest patch of frames B."""
         return {
@@ -360,7 +431,7 @@ class MotionModel:
             out.append(f"the cycle covers {covered} of the {self.n_clusters_} clusters: much of the motion is "
                        f"off it; try order 2, or look at the start-up and the chain's other cycles")
         cycles = self.chain_.cycles()
-        if self.order == 1 and len(cycles) > 1:
+        if len(cycles) > 1:
             out.append(f"the chain has {len(cycles)} cycles ({', '.join(str(list(c)) for c in sorted(cycles))}); "
                        f"the model plays the one most starts lead to; try order 2 or another k")
         return out
@@ -370,10 +441,10 @@ class MotionModel:
         in ``warnings``)."""
         period, error = float(self.cycle_period_frames_), self.period_error()
         return {
-            "natural_k": int(self.cost_curve_.natural_k),
+            "natural_k": self.natural_k_,
             "n_clusters": int(self.n_clusters_),
-            "n_frames": int(self.training_.n_frames),
-            "n_modes": int(self.pdm_.n_modes_),
+            "n_frames": self.n_frames_,
+            "n_modes": self.n_modes_,
             "cycle": [int(s) for s in self.cycle_],
             "cycle_period_frames": round(period, 3) if np.isfinite(period) else None,
             "data_period_frames": None if self.data_period_ is None else int(self.data_period_.frames),

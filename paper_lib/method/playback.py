@@ -17,18 +17,18 @@ from scipy.interpolate import CubicSpline
 from ..errors import ParameterError
 from .._validation import as_data_matrix
 
-KINDS = ("linear", "cubic")
+CURVES = ("linear", "cubic")
 
 
-def through_keys(keys, durations, times, closed: bool = True, kind: str = "linear") -> np.ndarray:
+def through_keys(keys, durations, times, closed: bool = True, curve: str = "linear") -> np.ndarray:
     """Points at ``times`` (in frames) on a curve through key frames, key i lasting
     ``durations[i]`` frames. ``closed``: the last key leads back to the first and time wraps
-    round; otherwise the curve holds the last key. ``kind="linear"`` joins keys by straight
+    round; otherwise the curve holds the last key. ``curve="linear"`` joins keys by straight
     lines (the paper's playback); ``"cubic"`` by a C2 cubic spline, periodic on a cycle: the
     smooth piecewise-polynomial curve the paper suggests fitting through the key frames."""
     keys = as_data_matrix(keys, name="keys")
-    if kind not in KINDS:
-        raise ParameterError(f"kind must be one of {', '.join(KINDS)}; got {kind!r}")
+    if curve not in CURVES:
+        raise ParameterError(f"curve must be one of {', '.join(CURVES)}; got {curve!r}")
     durations = np.asarray(durations, dtype=float)
     if durations.shape != (len(keys),) or np.any(~np.isfinite(durations)) or np.any(durations <= 0):
         raise ParameterError("durations must be one positive finite number per key frame")
@@ -36,7 +36,7 @@ def through_keys(keys, durations, times, closed: bool = True, kind: str = "linea
     pts = np.vstack([keys, keys[:1]]) if closed else np.vstack([keys, keys[-1:]])
     t = np.asarray(times, dtype=float)
     t = np.mod(t, knots[-1]) if closed else np.clip(t, 0, knots[-1])
-    if kind == "cubic" and len(keys) >= 3:
+    if curve == "cubic" and len(keys) >= 3:
         return CubicSpline(knots, pts, bc_type="periodic" if closed else "not-a-knot")(t)
     return np.column_stack([np.interp(t, knots, pts[:, d]) for d in range(pts.shape[1])])
 

@@ -2,10 +2,11 @@
 rule's tolerance and k, and watch the cost curve, the patches, the transition matrix, the key
 frames and the periods follow (notebook 13).
 
-Steps 1-4 (shape vectors, linear PDM, cost curve) are fitted once per trial, variance kept and
-alignment and cached; the tolerance only re-reads the cost curve; a change of k refits steps 5-7
-alone (:meth:`MotionModel.with_clusters <paper_lib.method.model.MotionModel.with_clusters>`), so
-the panels redraw in well under a second. :meth:`Explorer.figure` and :meth:`Explorer.summary`
+Steps 1-4 (shape vectors, linear PDM, cost curve: the :class:`~paper_lib.method.space.ShapeSpace`)
+are fitted once per trial, variance kept and alignment and cached; the tolerance only re-reads
+the cost curve; a change of k asks the space for the model at k, which refits steps 5-7 alone
+(:meth:`ShapeSpace.at <paper_lib.method.space.ShapeSpace.at>`), so the panels redraw in well
+under a second. :meth:`Explorer.figure` and :meth:`Explorer.summary`
 draw without widgets (for nbval and the committed outputs); :meth:`Explorer.widget` adds the
 ipywidgets controls when run live.
 """
@@ -19,10 +20,10 @@ import numpy as np
 
 from ..data import load_trial, registry
 from ..errors import ParameterError
-from ..method import MotionModel
 from ..method.clustering import natural_k
 from ..method.shapes import ALIGNMENTS
-from .figures import draw_patches, stick_figures
+from ..method.space import ShapeSpace
+from .figures import draw_patches, stick_figures, styled
 
 VARIANCES = (0.8, 0.9, 0.95, 0.99)
 TOLERANCES = (0.02, 0.01, 0.005, 0.002, 0.001)
@@ -30,13 +31,8 @@ SUMMARY_CLASS = "paper-lib-explorer-summary"  # the browser test reads this text
 
 
 @lru_cache(maxsize=32)
-def _base(trial: str, variance_kept: float, alignment: str) -> MotionModel:
-    return MotionModel(variance_kept=variance_kept, alignment=alignment).fit(load_trial(trial))
-
-
-@lru_cache(maxsize=256)
-def _at_k(trial: str, variance_kept: float, alignment: str, k: int) -> MotionModel:
-    return _base(trial, variance_kept, alignment).with_clusters(k)
+def _space(trial: str, variance_kept: float, alignment: str) -> ShapeSpace:
+    return ShapeSpace(variance_kept=variance_kept, alignment=alignment).fit(load_trial(trial))
 
 
 class Explorer:
@@ -60,19 +56,20 @@ class Explorer:
             raise ParameterError(f"alignment must be one of {', '.join(ALIGNMENTS)}; got {self.alignment!r}")
 
     @property
-    def base(self) -> MotionModel:
+    def space(self) -> ShapeSpace:
+        """Steps 1-4 of the trial under the settings (fitted once, then cached)."""
         self._check()
-        return _base(self.trial, float(self.variance_kept), self.alignment)
+        return _space(self.trial, float(self.variance_kept), self.alignment)
 
     @property
     def natural_k(self) -> int:
-        c = self.base.cost_curve_
+        c = self.space.cost_curve_
         return natural_k(c.ks, c.costs, c.rule, self.tol)
 
     @property
-    def model(self) -> MotionModel:
-        k = self.natural_k if self.k is None else int(self.k)
-        return _at_k(self.trial, float(self.variance_kept), self.alignment, k)
+    def model(self):
+        """The model at k (or at the natural k of the tolerance)."""
+        return self.space.at(self.natural_k if self.k is None else int(self.k))
 
     def summary(self) -> str:
         """One line: k, the cycle and the model's period against the data's."""
@@ -80,17 +77,18 @@ class Explorer:
         data = m.data_period_.frames if m.data_period_ is not None else None
         period = (f"model period {m.cycle_period_frames_:.1f} frames against the data's {data} "
                   f"({m.period_error():+.1%})" if data and m.cycle_ else "no period to compare")
-        return (f"{self.trial}: {m.pdm_.n_modes_} modes, natural k {self.natural_k} (tol {self.tol:g}), "
+        return (f"{self.trial}: {m.n_modes_} modes, natural k {self.natural_k} (tol {self.tol:g}), "
                 f"k = {m.n_clusters_}: cycle of {len(m.cycle_)} clusters {list(m.cycle_)}; {period}")
 
+    @styled
     def figure(self):
         """Cost curve (k marked), patches over the reduced data, the transition matrix ordered
         along the cycle, and the key frames as stick figures."""
-        m, base = self.model, self.base
+        m = self.model
         fig = plt.figure(figsize=(11, 7.2))
         grid = fig.add_gridspec(2, 3, height_ratios=(1, 0.8))
         ax = fig.add_subplot(grid[0, 0])
-        c = base.cost_curve_
+        c = m.cost_curve_
         ax.plot(c.ks, c.costs / c.costs[0], "k.-", ms=3)
         ax.axvline(self.natural_k, color="C3", lw=1, label=f"natural k = {self.natural_k}")
         ax.axvline(m.n_clusters_, color="C0", lw=1.5, ls="--", label=f"k = {m.n_clusters_}")
@@ -105,8 +103,8 @@ class Explorer:
         ax.set(xlabel="b1", ylabel="b2", title="patches (±3√λ) and the cycle (red)")
         ax.set_aspect("equal", "datalim")
         ax = fig.add_subplot(grid[0, 2])
-        order = m.chain_.cycle_order(m.cycle_)
-        ax.imshow(m.chain_.transitions_[np.ix_(order, order)], cmap="gray_r", vmin=0, vmax=1)
+        order = m.cycle_order()
+        ax.imshow(m.transitions_[np.ix_(order, order)], cmap="gray_r", vmin=0, vmax=1)
         ax.set(title="p_ij, ordered along the cycle", xlabel="C_j at t", ylabel="C_i at t-1")
         ax = fig.add_subplot(grid[1, :])
         if len(keys):

@@ -1,25 +1,37 @@
-"""The paper's figures, one function each, and a deterministic figure writer.
+"""The paper's figures, one function each, named by the figure it draws, and a
+deterministic figure writer.
 
-Each ``figNN_*`` function takes fitted models and returns a matplotlib Figure; ``publish``
-writes it to ``figures/`` (or ``$PAPER_LIB_FIGURES_DIR``) as PNG and SVG with no
-timestamps or software strings, so the files are byte-identical from run to run.
+Each ``figNN_*`` function takes fitted models and returns a matplotlib Figure drawn in the
+project's style (:data:`STYLE`, applied to that figure only: importing this module changes
+no global setting); ``publish`` writes it to ``figures/`` (or ``$PAPER_LIB_FIGURES_DIR``) as PNG
+and SVG with no timestamps or software strings, so the files are byte-identical from run to run.
 """
 
 from __future__ import annotations
 
-import matplotlib
+import functools
 
-matplotlib.rcParams.update({"svg.hashsalt": "paper_lib", "figure.dpi": 100, "savefig.dpi": 100,
-                            "font.size": 9, "axes.titlesize": 10})
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.patches import Polygon
 
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
-from matplotlib.patches import Polygon  # noqa: E402
+from .. import paper
+from .reference import figure_files, figures_dir
+from .render import SIDE_COLOURS, render_strip, render_trajectory, side_of
 
-from .reference import figure_files, figures_dir  # noqa: E402
-from .render import SIDE_COLOURS, render_strip, render_trajectory, side_of  # noqa: E402
-
+#: The figures' matplotlib settings (the SVG hash salt keeps element ids the same run to run).
+STYLE = {"svg.hashsalt": "paper_lib", "figure.dpi": 100, "savefig.dpi": 100, "font.size": 9, "axes.titlesize": 10}
 FORMATS = {"png": {"Software": None}, "svg": {"Date": None, "Creator": None}}
+
+
+def styled(draw):
+    """A figure function drawn under :data:`STYLE`."""
+    @functools.wraps(draw)
+    def wrapper(*args, **kwargs):
+        with plt.rc_context(STYLE):
+            return draw(*args, **kwargs)
+
+    return wrapper
 
 
 def publish(fig, name: str):
@@ -28,7 +40,7 @@ def publish(fig, name: str):
     figures; under ``make figures``, the committed files stay unless the figure changed)."""
     out = figures_dir()
     out.mkdir(parents=True, exist_ok=True)
-    with figure_files(*(out / f"{name}.{fmt}" for fmt in FORMATS)) as tmps:
+    with figure_files(*(out / f"{name}.{fmt}" for fmt in FORMATS)) as tmps, plt.rc_context(STYLE):
         for tmp, (fmt, metadata) in zip(tmps, FORMATS.items()):
             fig.savefig(tmp, format=fmt, metadata=metadata)
     plt.close(fig)
@@ -80,7 +92,8 @@ def stick_figures(ax, poses, body, labels=(), spacing=None):
 
 # --- Figures 2, 3: the training motions ---------------------------------------------------
 
-def fig_training_strip(motion, n_poses=8, title="", frames=None):
+@styled
+def fig02_training_strip(motion, n_poses=8, title="", frames=None):
     """Figures 2 and 3: poses sampled evenly through a trial, or at the given ``frames``."""
     idx = np.linspace(0, motion.n_frames - 1, n_poses).round().astype(int) if frames is None else np.asarray(frames)
     image = render_strip(motion.positions[idx], motion.body)
@@ -89,15 +102,16 @@ def fig_training_strip(motion, n_poses=8, title="", frames=None):
 
 # --- Figures 4, 5: the linear PDM ---------------------------------------------------------
 
+@styled
 def fig04_spectrum(models: dict, n_show=15):
     """Figure 4 (lost): eigenvalue spectrum and cumulative variance of the linear PDMs."""
     fig, (a, b) = plt.subplots(1, 2, figsize=(9, 3.4))
     for (label, m), marker in zip(models.items(), "osd^"):
-        frac = m.pdm_.spectrum_ / m.pdm_.spectrum_.sum()
+        frac = m.spectrum_ / m.spectrum_.sum()
         modes = np.arange(1, n_show + 1)
         a.semilogy(modes, frac[:n_show], marker=marker, ms=4, label=label)
         b.plot(modes, np.cumsum(frac)[:n_show], marker=marker, ms=4,
-               label=f"{label}: t = {m.pdm_.n_modes_}")
+               label=f"{label}: t = {m.n_modes_}")
     a.set(xlabel="mode j", ylabel="lambda_j / sum lambda", title="(a) eigenvalue spectrum")
     kept = next(iter(models.values())).variance_kept
     b.axhline(kept, color="k", lw=0.8, ls="--")
@@ -109,14 +123,15 @@ def fig04_spectrum(models: dict, n_show=15):
     return fig
 
 
+@styled
 def fig05_modes(model, n_modes=3, steps=(-3, -1.5, 0, 1.5, 3), title=""):
     """Figure 5 (lost): the main linear modes, each from -3 to +3 sqrt(lambda_j)."""
     rows = []
-    for j in range(min(n_modes, model.pdm_.n_modes_)):
-        B = np.zeros((len(steps), model.pdm_.n_modes_))
-        B[:, j] = np.array(steps) * np.sqrt(model.pdm_.eigenvalues_[j])
+    for j in range(min(n_modes, model.n_modes_)):
+        B = np.zeros((len(steps), model.n_modes_))
+        B[:, j] = np.array(steps) * np.sqrt(model.spectrum_[j])
         image = render_strip(model.poses(B), model.body_)
-        share = model.pdm_.eigenvalues_[j] / model.pdm_.spectrum_.sum()
+        share = model.spectrum_[j] / model.spectrum_.sum()
         rows.append((f"{title} mode {j + 1} ({share:.0%} of the variance)", image,
                      [f"{s:+g} sqrt(lambda)" if s else "mean" for s in steps]))
     return _strip_figure(rows)
@@ -124,6 +139,7 @@ def fig05_modes(model, n_modes=3, steps=(-3, -1.5, 0, 1.5, 3), title=""):
 
 # --- Figure 6: cost curves ----------------------------------------------------------------
 
+@styled
 def fig06_cost_curves(models: dict, paper_k: dict):
     """Figure 6: k-means cost against k, natural k (our rule) and the paper's k marked."""
     fig, axes = plt.subplots(2, len(models), figsize=(4 * len(models), 5.6), squeeze=False, sharex=True)
@@ -152,11 +168,12 @@ def draw_patches(ax, model):
     rectangle along its first two local modes (Figure 7)."""
     B = model.reduced_
     ax.plot(B[:, 0], B[:, 1], ".", ms=2, color="0.55")
-    for k, patch in enumerate(model.csspdm_.patches_):
+    for k, patch in enumerate(model.patches_):
         if len(patch.bounds):
             ax.add_patch(Polygon(patch.corners(), closed=True, fill=False, lw=0.9, color=f"C{k % 10}"))
 
 
+@styled
 def fig07_constraints(models: dict):
     """Figure 7: reduced data (modes 1, 2) with every cluster's bounds as a rectangle."""
     fig, axes = plt.subplots(1, len(models), figsize=(4.6 * len(models), 4.2), squeeze=False)
@@ -168,6 +185,7 @@ def fig07_constraints(models: dict):
     return fig
 
 
+@styled
 def fig01_csspdm(model, n_patches=6, title=""):
     """Figure 1: the learnt CSSPDM: patch means with +-3 sqrt(lambda_1) along the first local
     mode ghosted behind them, for patches taken in order round the cycle."""
@@ -175,7 +193,7 @@ def fig01_csspdm(model, n_patches=6, title=""):
     chosen = [cycle[i] for i in np.linspace(0, len(cycle) - 1, min(n_patches, len(cycle))).round().astype(int)]
     B, slots, alpha = [], [], []
     for slot, s in enumerate(chosen):
-        p = model.csspdm_.patches_[s]
+        p = model.patches_[s]
         for sign, a in ((-1, 0.3), (1, 0.3), (0, 1.0)):
             B.append(p.mean + (sign * p.bounds[0] * p.modes[0] if len(p.bounds) else 0))
             slots.append(slot)
@@ -186,6 +204,7 @@ def fig01_csspdm(model, n_patches=6, title=""):
 
 # --- Figure 8: trajectory through reduced shape space -------------------------------------
 
+@styled
 def fig08_trajectory(model, title=""):
     """Figure 8: the trajectory through the first three modes, with the cycle's key frames."""
     image = render_trajectory(model.reduced_[:, :3], model.key_frames()[:, :3])
@@ -199,13 +218,14 @@ def fig08_trajectory(model, title=""):
 
 # --- Figure 9: transition matrices ----------------------------------------------------------
 
+@styled
 def fig09_transitions(models: dict):
     """Figure 9: transition matrices as grey-scale images (dark = probable), in the
     k-means numbering as in the paper, and with states ordered along the cycle."""
     fig, axes = plt.subplots(2, len(models), figsize=(3.6 * len(models), 7), squeeze=False)
     for col, (label, m) in enumerate(models.items()):
-        P = m.chain_.transitions_
-        order = m.chain_.cycle_order(m.cycle_)
+        P = m.transitions_
+        order = m.cycle_order()
         for row, (mat, what) in enumerate(((P, "cluster ids"), (P[np.ix_(order, order)], "ordered along the cycle"))):
             ax = axes[row, col]
             ax.imshow(mat, cmap="gray_r", vmin=0, vmax=1, interpolation="nearest")
@@ -214,7 +234,7 @@ def fig09_transitions(models: dict):
                 ticks = np.arange(len(order))
                 ax.set_xticks(ticks, order, fontsize=6)
                 ax.set_yticks(ticks, order, fontsize=6)
-                n = len(m.cycle_)
+                n = len(set(m.cycle_))
                 ax.plot([-0.5, n - 0.5, n - 0.5, -0.5, -0.5], [-0.5, -0.5, n - 0.5, n - 0.5, -0.5], color="C3", lw=1)
     fig.tight_layout()
     return fig
@@ -222,7 +242,8 @@ def fig09_transitions(models: dict):
 
 # --- Figures 10, 11: key frames of the extracted trajectory -------------------------------
 
-def fig_key_frames(model, title=""):
+@styled
+def fig10_key_frames(model, title=""):
     """Figures 10 and 11: the patch means along the highest-probability cycle."""
     image = render_strip(model.poses(model.key_frames()), model.body_)
     dwell = model.cycle_dwell_times()
@@ -231,18 +252,19 @@ def fig_key_frames(model, title=""):
 
 # --- Figure 12: the walk's path over its reduced data -------------------------------------
 
+@styled
 def fig12_path(model, startup_states=(), title=""):
     """Figure 12: reduced data with the highest-probability path in red: the cycle, and the
     paths from the start-up states onto it (dashed)."""
     fig, ax = plt.subplots(figsize=(5.6, 4.8))
     B = model.reduced_
     ax.plot(B[:, 0], B[:, 1], "-", lw=0.6, color="0.7", label="training frames")
-    means = model.csspdm_.means_
+    means = model.patch_means_
     ax.plot(means[:, 0], means[:, 1], "o", ms=4, color="0.25", label="cluster means")
     cyc = list(model.cycle_) + list(model.cycle_[:1])
     ax.plot(means[cyc, 0], means[cyc, 1], "-", color="red", lw=2, label="highest-probability cycle")
     for i, s in enumerate(startup_states):
-        p = model.chain_.highest_probability_path(int(s))
+        p = model.path_from(int(s))
         path = list(p.transient) + list(p.cycle[:1])
         ax.plot(means[path, 0], means[path, 1], "--", color="red", lw=1.2,
                 label="from start-up states" if i == 0 else None)
@@ -257,19 +279,23 @@ def fig12_path(model, startup_states=(), title=""):
 
 # --- beyond the paper: synthesis and sensitivity ------------------------------------------
 
-def fig_side_by_side(rows, body, title=""):
+@styled
+def fig13_side_by_side(rows, body, title=""):
     """Strips of poses, one row per (label, poses (n, J, 3)), e.g. original over synthesised."""
     return _strip_figure([(f"{title}{label}", render_strip(P, body), [""] * len(P)) for label, P in rows])
 
 
-def fig_travelling(poses, body, title=""):
+@styled
+def fig16_travelling(poses, body, title=""):
     """Poses (n, J, 3) where they are along the ground: a synthesised walk that walks."""
     return _strip_figure([(title, render_strip(poses, body, travel=True, width_per_slot=110), [""] * 1)])
 
 
-def fig_period_error_vs_k(sweeps: dict, natural_k: dict, paper_k: dict):
+@styled
+def fig15_period_error_vs_k(sweeps: dict, natural_k: dict, paper_k: dict, tolerance: float):
     """Period error and cycle length against k (label -> :class:`~paper_lib.analysis.claims.KSweep`),
-    with each label's natural k (and twice it) and the paper's k where it has one."""
+    with each label's natural k (and twice it), the paper's k where it has one, and the
+    band within ``tolerance`` (a fraction) of the data's period."""
     fig, (a, b) = plt.subplots(2, 1, figsize=(7, 6), sharex=True)
     for i, (label, s) in enumerate(sweeps.items()):
         a.plot(s.ks, 100 * s.period_error, "o-", ms=3, color=f"C{i}", label=label)
@@ -279,7 +305,7 @@ def fig_period_error_vs_k(sweeps: dict, natural_k: dict, paper_k: dict):
             ax.axvline(2 * natural_k[label], color=f"C{i}", lw=0.8, ls="-.")
         if label in paper_k:
             a.axvline(paper_k[label], color=f"C{i}", lw=1.0, ls="--")
-    a.axhspan(-10, 10, color="0.9", zorder=0)
+    a.axhspan(-100 * tolerance, 100 * tolerance, color="0.9", zorder=0)
     a.set(ylabel="model period - data period (%)",
           title="period error against k (dotted: natural k, dash-dot: 2x natural k, dashed: paper's k)")
     a.legend(fontsize=8)
@@ -288,7 +314,8 @@ def fig_period_error_vs_k(sweeps: dict, natural_k: dict, paper_k: dict):
     return fig
 
 
-def fig_parameter_sweeps(sweeps: dict):
+@styled
+def fig14_parameter_sweeps(sweeps: dict):
     """Natural k and period error for each parameter sweep; sweeps: label -> {parameter: outcomes}."""
     params = list(next(iter(sweeps.values())))
     fig, axes = plt.subplots(2, len(params), figsize=(3.2 * len(params), 5.4), squeeze=False)
@@ -314,10 +341,12 @@ VERDICT_COLOURS = {"holds": "#4daf4a", "partly": "#ffd92f", "does not hold": "#e
 VERDICT_MARKS = {"holds": "✓", "partly": "~", "does not hold": "✗", "unstable": "?", "not testable": ""}
 
 
-def fig_verdict_matrix(matrix, claim_ids, k_names=("paper_k", "natural_k"), headline=None):
+@styled
+def fig19_verdict_matrix(matrix, claim_ids, k_names=("paper_k", "natural_k"), headline=None):
     """Trials x claims, one panel per k name, each cell coloured by its verdict over the seeds;
     ``headline`` (claim -> k name) outlines the cells of the k each claim is headlined at."""
-    titles = {"paper_k": "at the paper's k (run 25, walk 30)", "natural_k": "at our natural k"}
+    titles = {"paper_k": "at the paper's k (" + ", ".join(f"{kind} {k}" for kind, k in paper.CLUSTERS.items()) + ")",
+              "natural_k": "at our natural k"}
     fig, axes = plt.subplots(1, len(k_names), figsize=(4.2 * len(k_names), 0.45 * len(matrix.trials) + 1.8),
                              squeeze=False)
     for ax, name in zip(axes[0], k_names):
@@ -343,7 +372,8 @@ def fig_verdict_matrix(matrix, claim_ids, k_names=("paper_k", "natural_k"), head
     return fig
 
 
-def fig_elbow_strength(elbows: dict, paper_k: dict, threshold: float):
+@styled
+def fig17_elbow_strength(elbows: dict, paper_k: dict, threshold: float):
     """Claim 1a's measure: elbow strength E(k) of each trial's cost curve (label -> (ks, E)),
     the elbow threshold, and the paper's k of each kind (kind -> k)."""
     fig, ax = plt.subplots(figsize=(7, 3.6))
@@ -361,7 +391,8 @@ def fig_elbow_strength(elbows: dict, paper_k: dict, threshold: float):
     return fig
 
 
-def fig_period_curves(sweeps: dict, natural_k: dict, paper_k: dict, tolerance: float):
+@styled
+def fig18_period_curves(sweeps: dict, natural_k: dict, paper_k: dict, tolerance: float):
     """Claim 4's curve: model/data period ratio against k for each trial (label -> KSweep), its
     natural k (label -> k, dotted) and the paper's k (label -> k, dashed), the tolerance band."""
     fig, ax = plt.subplots(figsize=(7, 4))

@@ -5,6 +5,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..analysis.verdicts import seed_spread
+
 OUTCOME_HEADERS = ("setting", "modes t", "natural k", "k", "cycle length", "data period (fr)",
                    "model period (fr)", "period error")
 
@@ -54,6 +56,19 @@ def verdict_table(matrix, claim_ids, k_names=("paper_k", "natural_k")) -> str:
         rows.append([f"{t} ({matrix.kinds[t]})"] + [" / ".join(matrix.verdict(t, c, n) for n in k_names)
                                                      for c in claim_ids])
     return table(rows, ("trial (paper's k / natural k)",) + tuple(claim_ids))
+
+
+def spacing_table(matrix, k_names=("paper_k", "natural_k")) -> str:
+    """Claim 5 per trial and reference k: 5a's Spearman rho over the seeds (mean and standard
+    deviation), the verdicts of 5a and 5b over the seeds, and 5b's figures for the first seed."""
+    rows = []
+    for t in matrix.trials:
+        for name in k_names:
+            rho = seed_spread(matrix, t, "5a", name, "rho")
+            rows.append((t, name, f"{rho[0]:+.2f} ± {rho[1]:.2f}" if rho else "n/a", matrix.verdict(t, "5a", name),
+                         matrix.judged[t][0].claims["5b"][name].ours, matrix.verdict(t, "5b", name)))
+    return table(rows, ("trial", "reference k", f"5a: Spearman rho over {len(matrix.seeds)} seeds (mean ± sd)", "5a",
+                        "5b (first seed)", "5b"))
 
 
 def tally_table(matrix, claim_ids, headline, statements, cross=None, once=()) -> str:

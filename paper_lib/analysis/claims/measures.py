@@ -1,0 +1,273 @@
+"""The protocol's measures: what is measured on a fitted model for each claim, before any
+threshold is applied (:mod:`.judge` applies them).
+
+A measure reads the model through its face only. When the data cannot support it (no
+period, no cycle, a k outside the sweep, too few k) it raises :class:`NotTestable` with the
+reason; any other error is a bug and propagates.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ...errors import PaperLibError
+from ...method.markov import canonical_cycle
+from ..synthesis import body_height
+from .protocol import ELBOW_WINDOW, PERIOD_TOLERANCE, STRIDE_FRACTION
+
+
+class NotTestable(PaperLibError):
+    """The data cannot test this claim (the message says why)."""
+
+
+NO_PERIOD = "the training motion shows no period"
+
+
+def require_period(model, cycle: bool = False):
+    """Raise NotTestable when the motion has no period (or, with ``cycle``, the chain no cycle)."""
+    if model.data_period_ is None:
+        raise NotTestable(NO_PERIOD)
+    if cycle and not model.cycle_:
+        raise NotTestable("the chain has no cycle")
+
+
+# --- claim 1: the cost curve ------------------------------------------------------------------
+
+def _slope(ks, costs, lo, hi) -> float:
+    """Least-squares slope of log cost against log k over lo <= k <= hi."""
+    sel = (ks >= lo) & (ks <= hi)
+    return float(np.polyfit(np.log(ks[sel]), np.log(costs[sel]), 1)[0])
+
+
+def elbow_strength(curve, window: float = ELBOW_WINDOW):
+    """(ks, E): E(k) = the cost curve's log-log slope over [k / window, k] divided by its
+    slope over [k, k x window]. A power law, cost ~ k^-a, has E = 1 at every k; an elbow,
+    where further clusters stop paying, has E well above 1. Defined for every k whose
+    windows fit in the curve and hold two points each."""
+    ks, costs = np.asarray(curve.ks, dtype=float), np.asarray(curve.costs, dtype=float)
+    out_k, out_e = [], []
+    for k in ks:
+        lo, hi = np.ceil(k / window), np.floor(k * window)
+        if k < 4 or hi > ks[-1] or costs[ks == hi][0] <= 0 or k - lo < 1 or hi - k < 1:
+            continue
+        out_k.append(int(k))
+        out_e.append(_slope(ks, costs, lo, k) / _slope(ks, costs, k, hi))
+    return np.array(out_k), np.array(out_e)
+
+
+def calibration(curve, k: int):
+    """The tolerances (as fractions of cost(1)) for which the gain rule gives natural k = ``k``:
+    (low, high], or None when no tolerance does (a later cluster buys more than the k-th)."""
+    gains = -np.diff(curve.costs) / curve.costs[0]  # gains[i]: what cluster ks[i] + 1 buys
+    i = int(np.flatnonzero(curve.ks == k)[0]) if k in curve.ks else None
+    if i is None or i == 0 or i >= len(gains):
+        return None
+    high, low = gains[i - 1], gains[i:].max()
+    return (float(low), float(high)) if high > low else None
+
+
+# --- claim 2: the transition matrix -----------------------------------------------------------
+
+def never_left(model) -> tuple[int, ...]:
+    """Clusters whose p_ii is 1: never left for another (a convention, not a measurement)."""
+    return tuple(int(s) for s in np.flatnonzero(np.diag(model.transitions_) == 1.0))
+
+
+def self_transitions(model) -> np.ndarray:
+    """p_ii of the clusters that are occupied and left at least once."""
+    p = np.diag(model.transitions_)
+    states = (model.occupancy_ > 0) & (p < 1.0)
+    if not states.any():
+        raise NotTestable("no state is ever left")
+    return p[states]
+
+
+# --- claim 3: the chain's cycles and the start-up ------------------------------------------------
+
+@dataclass(frozen=True)
+class ChainCycle:
+    """One cycle of the model's chain and the starts whose walks end on it."""
+
+    states: tuple[int, ...]
+    starts: tuple[int, ...]
+    period_frames: float
+    period_ratio: float  # to the data period (NaN without one)
+
+    @property
+    def covers_stride(self) -> bool:
+        return bool(np.isfinite(self.period_ratio) and self.period_ratio >= STRIDE_FRACTION)
+
+
+def chain_cycles(model) -> tuple[ChainCycle, ...]:
+    """Every cycle the model's chain walks end on, most starts first (ties: the longer), so
+    that the first is the one the model plays (``cycle_``)."""
+    data = model.data_period_.frames if model.data_period_ is not None else float("nan")
+    out = [ChainCycle(c, tuple(sorted(s)), model.cycle_period(c), model.cycle_period(c) / data)
+           for c, s in model.cycles().items()]
+    return tuple(sorted(out, key=lambda c: (-len(c.starts), -len(c.states), c.states)))
+
+
+def startup_states(walk, majority=0.5) -> tuple[int, ...]:
+    """Clusters off the cycle most of whose frames (> ``majority``) come before gait onset."""
+    onset = walk.gait_onset()
+    first = walk.sequence_labels()[0]
+    states = []
+    for s in range(walk.n_clusters_):
+        frames = np.flatnonzero(first == s)
+        if s not in walk.cycle_ and len(frames) and np.mean(frames < onset) > majority:
+            states.append(s)
+    return tuple(states)
+
+
+@dataclass(frozen=True)
+class StartingUp:
+    """Claim 3's measures on one model."""
+
+    cycles: tuple[ChainCycle, ...]
+    starts: int  # walks, one per start
+    reach_a_cycle: int  # walks that end on a cycle, not in a dead end
+    startup: tuple[int, ...]
+    transitions_to_stride: dict  # start-up cluster -> transitions before a stride cycle (None: never)
+    dead_ends: tuple[int, ...]
+
+    @property
+    def stride_cycles(self) -> set:
+        return {c.states for c in self.cycles if c.covers_stride}
+
+
+def starting_up(model) -> StartingUp:
+    """Every cycle, the walks from every start, and how soon the start-up reaches a cycle
+    that covers a stride (claim 3)."""
+    require_period(model)
+    cycles = chain_cycles(model)
+    paths = model.paths()
+    stride = {c.states for c in cycles if c.covers_stride}
+    startup = startup_states(model)
+    steps = {}
+    for s in startup:
+        p = model.path_from(s)
+        steps[s] = len(p.transient) if canonical_cycle(p.cycle) in stride else None
+    return StartingUp(cycles, len(paths), sum(bool(p.cycle) for p in paths), startup, steps,
+                      tuple(sorted({p.dead_end for p in paths if p.dead_end is not None})))
+
+
+# --- claims 4 and 5: one sweep over k ---------------------------------------------------------
+
+def key_frame_spacing(model) -> float:
+    """Coefficient of variation of the distances between consecutive key frames on the cycle
+    (NaN without a cycle of two or more states)."""
+    if len(model.cycle_) < 2:
+        return float("nan")
+    K = model.key_frames()
+    d = np.linalg.norm(np.roll(K, -1, axis=0) - K, axis=1)
+    return float(d.std() / d.mean())
+
+
+@dataclass(frozen=True)
+class KSweep:
+    """A model at every k of its shape space: its period error, cycle length and key-frame spacing."""
+
+    ks: np.ndarray
+    period_error: np.ndarray  # NaN where the chain has no cycle (or the motion no period)
+    spacing_cv: np.ndarray
+    cycle_length: np.ndarray
+
+    @property
+    def period_ratio(self) -> np.ndarray:
+        """Model period / data period."""
+        return 1 + self.period_error
+
+
+def sweep_range(model) -> range:
+    """k = 2..k_max of the model's cost curve (fewer when the motion has fewer frames)."""
+    return range(2, min(int(model.cost_curve_.ks[-1]), model.n_frames_ - 1) + 1)
+
+
+def k_sweep(model, ks=None) -> KSweep:
+    """The model at every k of ``ks`` (default :func:`sweep_range`), on its shape space."""
+    ks = list(sweep_range(model) if ks is None else ks)
+    at = [model.with_clusters(k) for k in ks]
+    return KSweep(np.array(ks), np.array([m.period_error() if m.cycle_ else float("nan") for m in at], dtype=float),
+                  np.array([key_frame_spacing(m) for m in at]), np.array([len(m.cycle_) for m in at]))
+
+
+def k_enter(sweep: KSweep, tolerance: float = PERIOD_TOLERANCE):
+    """The smallest k from which the period stays within ``tolerance`` to the sweep's end
+    (a k without a cycle breaks it); None when the last k is out."""
+    ok = np.abs(sweep.period_error) <= tolerance  # NaN compares False
+    if not ok[-1]:
+        return None
+    bad = np.flatnonzero(~ok)
+    return int(sweep.ks[bad[-1] + 1]) if len(bad) else int(sweep.ks[0])
+
+
+def period_error_at(sweep: KSweep, k: int) -> float:
+    """The sweep's period error at k."""
+    if k not in sweep.ks:
+        raise NotTestable(f"k = {k} is outside the sweep (k = {sweep.ks[0]}..{sweep.ks[-1]})")
+    e = float(sweep.period_error[sweep.ks == k][0])
+    if not np.isfinite(e):
+        raise NotTestable(f"the chain at k = {k} has no cycle")
+    return e
+
+
+# --- claim 7: interpolation and projection -----------------------------------------------------
+
+def _steady_phases(model):
+    """(frame indices into the training frames, their phase in [0, 1)) of every frame from
+    each sequence's gait onset on, phase 0 at the onset, one data period per stride."""
+    P = model.data_period_.frames
+    idx, phase, start = [], [], 0
+    for s, n in enumerate(model.sequence_lengths_):
+        onset = min(model.gait_onset(s), n - 1)
+        f = np.arange(onset, n)
+        idx.append(start + f)
+        phase.append(((f - onset) % P) / P)
+        start += n
+    return np.concatenate(idx), np.concatenate(phase)
+
+
+def phase_matched_error(model, *played) -> list[float]:
+    """For each played cycle B (rows at times 0..len(B)-1): the mean joint distance from the
+    mean captured stride at the same phase, as a fraction of body height. The played cycle's
+    phase is set by its key frames: the circular mean, over the key frames, of (mean phase of
+    the cluster's captured frames - the key frame's time in the cycle); one stride and one phase
+    for every B given (with and without projection, say)."""
+    P = model.data_period_.frames
+    idx, phase = _steady_phases(model)
+    labels = model.labels_[idx]
+    knots = np.concatenate([[0.0], np.cumsum(model.cycle_dwell_times())])[:-1] / model.cycle_period_frames_
+    shifts = [np.angle(np.mean(np.exp(2j * np.pi * phase[labels == s]))) / (2 * np.pi) - t
+              for s, t in zip(model.cycle_, knots) if np.any(labels == s)]
+    offset = np.angle(np.mean(np.exp(2j * np.pi * np.array(shifts)))) / (2 * np.pi)
+    real = model.training_poses()[idx]
+    bins = np.round(phase * P).astype(int) % P
+    stride = np.stack([real[bins == b].mean(axis=0) if np.any(bins == b) else np.full(real.shape[1:], np.nan)
+                       for b in range(P)])
+    errors = []
+    for B in played:
+        t = np.arange(len(B)) / model.cycle_period_frames_
+        at = np.round(((offset + t) % 1.0) * P).astype(int) % P
+        d = np.linalg.norm(model.poses(B) - stride[at], axis=2).mean(axis=1)
+        errors.append(float(np.nanmean(d) / body_height(model)))
+    return errors
+
+
+@dataclass(frozen=True)
+class Projection:
+    """Claim 7's measures on one played cycle: (without, with) projection."""
+
+    joint_error: tuple[float, float]  # against the captured stride at the same phase, of body height
+    bone_length_error: tuple[float, float]
+
+
+def projection_effect(model) -> Projection:
+    """One cycle played with straight lines between key frames, without and with projection
+    onto the closest allowable shape."""
+    require_period(model, cycle=True)
+    raw = model.synthesize(project=False)
+    projected = model.closest_allowable(raw)[0]
+    bone = tuple(float(model.bone_length_error(model.poses(b)).mean()) for b in (raw, projected))
+    return Projection(tuple(phase_matched_error(model, raw, projected)), bone)
