@@ -128,7 +128,7 @@ OUTSIDE = 1e-3
 #: Claim 2a (v2 diagnostic): the frame rate the data are also resampled to.
 DIAGNOSTIC_FPS = 30.0
 #: Runs (v2): one model of several takes of one subject; every registered run holds fewer
-#: than two strides. Walks stay single takes (each holds three strides or more).
+#: than two strides. Walks stay single takes (each holds more than two: 2.5 to 4.4).
 RUN_MODELS = {"16_35+16_46": ("16_35", "16_46"), "09_01+09_03+09_07": ("09_01", "09_03", "09_07")}
 
 FIXED_V2 = ("v2, 2026-12-17, session 4: the amendments below were written and committed before any v2 verdict was "
