@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
 JOBS ?= $(shell $(PYTHON) -c "import os; print(len(os.sched_getaffinity(0)))" 2>/dev/null || echo 2)
 
-.PHONY: setup figures test bench clean-venv
+.PHONY: setup figures test site bench clean-venv clean-cache
 
 setup: $(STAMP)
 
@@ -26,8 +26,18 @@ figures: $(STAMP)
 test: $(STAMP)
 	$(PY) -m pytest -n $(JOBS) --dist loadfile
 
+# The static website, from the committed notebooks without executing them: build/site/.
+site: $(STAMP)
+	$(PY) -m paper_lib site
+
+# The model's timings, then the command line's, old against new in one run.
 bench: $(STAMP)
 	$(PY) -m paper_lib.bench
+	$(PY) -m paper_lib.bench commands
 
 clean-venv:
 	rm -rf $(VENV)
+
+# The fits make test and make figures keep between runs (paper_lib/method/_memo.py).
+clean-cache:
+	rm -rf data/cache/fits

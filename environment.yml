@@ -30,3 +30,9 @@ dependencies:
       - hypothesis==6.155.2
       - bvh==0.3
       - playwright==1.65.2
+      - sphinx==9.0.4
+      - myst-nb==1.4.0
+      - sphinx-argparse==0.6.1
+      - numpydoc==1.11.0
+      - furo==2025.12.19
+      - trame-pyvista==0.3.6

@@ -143,16 +143,19 @@ def explorer_stress(runs: int = 30, limit: float = 60.0, reply_slice=REPLY_SLICE
 
 #: main before the shape space and the lazy imports (issue 17): the "old" of the command bench.
 BASELINE = "d915a2f"
-COMMANDS = (("fit", "16_32", "--json"), ("claims", "16_32", "--json"))
+#: The commands timed, each with its repeats (the median is reported).
+COMMANDS = ((("fit", "16_32", "--json"), 3), (("claims", "16_32", "--json"), 1))
 
 
 def _source_at(commit: str) -> Path:
-    """The package as it was at ``commit`` (``git archive``), in a temporary folder."""
+    """The package and its trial registry as they were at ``commit`` (``git archive``), in a
+    temporary folder."""
     import tempfile
 
     root = Path(__file__).resolve().parents[1]
     folder = Path(tempfile.mkdtemp(prefix=f"paper_lib_{commit}_"))
-    archive = subprocess.run(["git", "-C", str(root), "archive", commit, "paper_lib"], capture_output=True, check=True)
+    archive = subprocess.run(["git", "-C", str(root), "archive", commit, "paper_lib", "data"], capture_output=True,
+                             check=True)
     subprocess.run(["tar", "-x", "-C", str(folder)], input=archive.stdout, check=True)
     return folder
 
@@ -169,17 +172,18 @@ def _whole_process(source: Path, args, repeat: int) -> float:
     return _time(once, repeat, statistics.median)
 
 
-def command_comparison(repeat: int = 3):
+def command_comparison():
     """Whole-process ``fit`` and ``claims`` of the walk, the code of :data:`BASELINE` against
-    this one, side by side in one run: idle, then beside one busy process."""
+    this one, side by side in one run: idle, then beside one busy process. (The new ``claims``
+    judges protocol v1 and v2 on the same fits, v2 on a cost curve to k = 48 and on shape
+    spaces of its own for claim 7 and the 30 fps diagnostic: more work than the old one.)"""
     import shutil
 
     old, new = _source_at(BASELINE), Path(__file__).resolve().parents[1]
-    print(f"whole-process command line, {BASELINE} (old) against this checkout (new), median of {repeat}, "
-          f"{available_cores()} cores")
+    print(f"whole-process command line, {BASELINE} (old) against this checkout (new), {available_cores()} cores")
     print(f"  {'command':>22} {'':>4} {'idle':>7} {'1 busy':>7} {'busy/idle':>10}")
     try:
-        for args in COMMANDS:
+        for args, repeat in COMMANDS:
             times = {}
             for label, source in (("old", old), ("new", new)):
                 times[label] = [_whole_process(source, args, repeat)]
@@ -192,7 +196,8 @@ def command_comparison(repeat: int = 3):
                 busy.kill()
                 busy.wait()
             for label, (idle, loaded) in times.items():
-                print(f"  {' '.join(args):>22} {label:>4} {idle:7.2f} {loaded:7.2f} {loaded / idle:10.2f}")
+                print(f"  {' '.join(args):>22} {label:>4} {idle:7.2f} {loaded:7.2f} {loaded / idle:10.2f}"
+                      f"  (median of {repeat})")
             print(f"  {'':>22} new/old idle: {times['new'][0] / times['old'][0]:.2f}")
     finally:
         shutil.rmtree(old, ignore_errors=True)

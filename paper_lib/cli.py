@@ -13,8 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from . import paper
 from .errors import PaperLibError
+
 
 def _fetch(args):
     from .data import fetch_trial, registry
@@ -32,9 +32,10 @@ def resolve_motions(items):
 
 
 def _params(args) -> dict:
-    """The MotionModel parameters the model options set (all but --k and --seed)."""
-    return dict(alignment=args.alignment, variance_kept=args.variance_kept, k_max=args.k_max, fps=args.fps,
-                order=args.order)
+    """The MotionModel parameters the model options set (all but --k and --seed; --k-max only
+    when given, so that each command's own default holds)."""
+    params = dict(alignment=args.alignment, variance_kept=args.variance_kept, fps=args.fps, order=args.order)
+    return params | ({} if args.k_max is None else {"k_max": args.k_max})
 
 
 def _model(args, progress):
@@ -44,14 +45,14 @@ def _model(args, progress):
                        progress=progress).fit(resolve_motions(args.motions))
 
 
-def kind_of(items) -> str:
-    """"run" when every registered trial among ``items`` is described as a run, else "walk"
-    (also for BVH paths, which carry no description)."""
+def kind_of(items) -> str | None:
+    """"run" or "walk" when every item is a registered trial of that kind; None (unknown)
+    otherwise: a BVH path carries no description, and a mix has no one kind."""
     from .data import registry
 
     trials = registry()
-    kinds = [trials[x].kind for x in items if x in trials]
-    return "run" if kinds and all(k == "run" for k in kinds) else "walk"
+    kinds = {trials[x].kind if x in trials else None for x in items}
+    return kinds.pop() if len(kinds) == 1 else None
 
 
 def _claims(args):
@@ -65,20 +66,26 @@ def _claims(args):
     motions = resolve_motions(args.motions)
     seeds = range(args.seed, args.seed + args.seeds)
     if not args.json:
-        print(f"judging claims 1-7 on {len(seeds)} k-means seed(s)...", flush=True)
+        print(f"judging claims 1-7 by protocol {args.protocol} on {len(seeds)} k-means seed(s)...", flush=True)
     judged = claims.judge_seeds([(motions, kind)], seeds, **_params(args))[0]
     first = judged[0]
-    result = {"motions": list(args.motions), "kind": kind, "seeds": list(seeds),
+    warnings = list(first.warnings)
+    if kind is None:
+        warnings.insert(0, "the kind of motion is not known (a BVH path has no description): judged at the natural k "
+                           "only; pass --kind run or --kind walk for the paper's k")
+    result = {"motions": list(args.motions), "kind": kind, "protocol": args.protocol, "seeds": list(seeds),
               "natural_k": first.k["natural_k"], "natural_k_per_seed": [j.k["natural_k"] for j in judged],
-              "paper_k": first.k["paper_k"], "judged_at": first.k, "order": args.order,
-              "claims": claims.summary(judged), "warnings": list(first.warnings)}
+              "paper_k": first.k.get("paper_k"), "judged_at": first.k, "order": args.order,
+              "claims": claims.summary(judged, args.protocol), "warnings": warnings}
     if args.json:
         print(strict_json(result))
         return
-    print(f"{', '.join(args.motions)} as a {kind}: natural k {result['natural_k']}, the paper's k {result['paper_k']}")
+    print(f"{', '.join(args.motions)} as a {kind or 'motion of unknown kind'}: natural k {result['natural_k']}, the "
+          f"paper's k {result['paper_k']}")
     for c in result["claims"]:
         v = c["verdicts"]
-        print(f"claim {c['id']:<3} paper's k: {v['paper_k']:<14} natural k: {v['natural_k']:<14} {c['statement']}")
+        print(f"claim {c['id']:<3} paper's k: {v.get('paper_k', '-'):<14} natural k: {v['natural_k']:<14} "
+              f"{c['statement']}")
     for warning in result["warnings"]:
         print(f"warning: {warning}")
 
@@ -168,6 +175,21 @@ def _figures(args):
         print(f"rewritten: notebooks/{name}: " + "; ".join(changes))
     for line in report.figures:
         print(f"rewritten: figures/{line}")
+    if not args.notebooks:  # every notebook ran: the README's copies of their outputs follow them
+        from .runner import sync_readme
+
+        for marker in sync_readme():
+            print(f"rewritten: README.md block '{marker}' (notebook output)")
+
+
+def _site(args):
+    from . import site
+
+    print("building the site from the committed notebooks (not executed)"
+          + (" and the walk's 3D viewers" if args.viewers else ""), flush=True)
+    index = site.build(Path(args.out), viewers=args.viewers, quiet=not args.verbose)
+    print(f"site: {index}")
+    print(f"serve it with: python -m http.server --directory {index.parent} (or open {index.as_uri()})")
 
 
 class _Parser(argparse.ArgumentParser):
@@ -183,7 +205,8 @@ def _model_options(p):
     p.add_argument("--alignment", default="root-horizontal", choices=["none", "root-horizontal", "procrustes"])
     p.add_argument("--variance-kept", type=float, default=0.95, help="variance kept by the linear PDM (default 0.95)")
     p.add_argument("--k", type=int, default=None, help="number of clusters (default: the natural k)")
-    p.add_argument("--k-max", type=int, default=40, help="largest k of the cost curve (default 40)")
+    p.add_argument("--k-max", type=int, default=None,
+                   help="largest k of the cost curve (default 40; claims: 48, the protocol's)")
     p.add_argument("--fps", type=float, default=None, help="resample to this frame rate first")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--order", type=int, choices=[1, 2], default=1,
@@ -209,7 +232,10 @@ def build_parser() -> argparse.ArgumentParser:
                                       "paper's k and at the natural k")
     _model_options(p)
     p.add_argument("--kind", choices=["run", "walk"], default=None,
-                   help="whose paper k applies (default: from the trials' descriptions, else walk)")
+                   help="whose paper k applies (default: from the trials' descriptions; a BVH path's kind is unknown, "
+                        "and it is judged at the natural k only)")
+    p.add_argument("--protocol", choices=["v1", "v2"], default="v2",
+                   help="the version of the claims protocol to judge by (default v2, the current one)")
     p.add_argument("--seeds", type=int, default=5, help="k-means seeds from --seed on; a verdict that differs "
                                                         "between them is 'unstable' (default 5)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
@@ -238,6 +264,14 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--jobs", type=int, default=None,
                    help="notebooks executed at a time (default: one per available core)")
     p.set_defaults(run=_figures)
+
+    p = sub.add_parser("site", help="build the static website from the committed notebooks (not executed), "
+                                    "the README, the docstrings and this parser")
+    p.add_argument("--out", default=str(Path("build") / "site"), help="folder of the site (default build/site)")
+    p.add_argument("--no-viewers", dest="viewers", action="store_false",
+                   help="leave out the 3D viewers (no model is fitted; a build in seconds)")
+    p.add_argument("--verbose", action="store_true", help="show Sphinx's progress")
+    p.set_defaults(run=_site)
     return parser
 
 

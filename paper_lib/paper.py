@@ -15,7 +15,7 @@ RUN_CLUSTERS_FIGURE_10 = 15
 #: The walking model of Figure 11: key frames on the cycle, of all clusters.
 WALK_CYCLE_STATES = 19
 WALK_CLUSTERS = 30
-#: Linear bounds of the PDM and of every patch: |b_i| <= 3 sqrt(lambda_i) (section 2).
+#: Linear bounds of the PDM and of every patch: ``|b_i| <= 3 sqrt(lambda_i)`` (section 2).
 BOUND = 3.0
 #: "more than twice the natural number ... risks a cyclic period of multiples" (section 3.4).
 MULTIPLE_PERIOD_FACTOR = 2

@@ -14,11 +14,11 @@
   under OpenBLAS's Sandybridge kernels (AVX without FMA) unless ``OPENBLAS_CORETYPE`` is set:
   the committed outputs were made with its AVX-512 kernels, so every run of the suite checks
   that they hold on a CPU that rounds differently (on x86-64 Linux, where OpenBLAS reads it).
-* The notebooks' kernels share the run's expensive steps (:mod:`paper_lib.method._memo`)
-  through a temporary folder of the session's; the library tests compute everything
-  themselves (``tests/conftest.py``), so that a test comparing two computations compares two.
-* With test files side by side (pytest-xdist, ``-n`` > 1) each model's k-means sweep stays in
-  its own process (the same costs, bit for bit).
+* The notebooks' kernels keep the expensive steps they compute in ``data/cache/fits/`` and read
+  back what an earlier process (of this run or of an earlier one, with the same code on the
+  same platform) computed from the same inputs (:mod:`paper_lib.method._memo`; an empty
+  ``PAPER_LIB_CACHE_DIR`` turns it off). The library tests compute everything themselves
+  (``tests/conftest.py``), so that a test comparing two computations compares two.
 """
 
 from __future__ import annotations
@@ -61,19 +61,16 @@ def pytest_configure(config):
         IPyNbCell.compare_outputs = _tolerant(IPyNbCell.compare_outputs)
     if worker:
         return
-    from .method._memo import CACHE_ENV
+    from .method._memo import CACHE_ENV, default_store
 
     if "PAPER_LIB_DATA_MIRROR" not in os.environ and SHARED_MIRROR.is_dir():
         os.environ["PAPER_LIB_DATA_MIRROR"] = str(SHARED_MIRROR)
     # The notebooks' kernels inherit the environment.
-    config._paper_lib_temporary = []
-    for variable, prefix in (("PAPER_LIB_FIGURES_DIR", "paper_lib_figures_"), (CACHE_ENV, "paper_lib_cache_")):
-        if variable not in os.environ:
-            config._paper_lib_temporary.append(tempfile.mkdtemp(prefix=prefix))
-            os.environ[variable] = config._paper_lib_temporary[-1]
+    if "PAPER_LIB_FIGURES_DIR" not in os.environ:
+        config._paper_lib_figures = tempfile.mkdtemp(prefix="paper_lib_figures_")
+        os.environ["PAPER_LIB_FIGURES_DIR"] = config._paper_lib_figures
     os.environ.setdefault("PAPER_LIB_FIGURES_REFERENCE", str(ROOT / "figures"))
-    if (getattr(config.option, "numprocesses", None) or 0) > 1:
-        os.environ["LOKY_MAX_CPU_COUNT"] = "1"
+    os.environ.setdefault(CACHE_ENV, str(default_store()))
 
 
 def pytest_report_header(config):
@@ -92,5 +89,5 @@ def pytest_ignore_collect(collection_path: Path, config):
 
 
 def pytest_unconfigure(config):
-    for folder in getattr(config, "_paper_lib_temporary", ()):
-        shutil.rmtree(folder, ignore_errors=True)
+    if hasattr(config, "_paper_lib_figures"):
+        shutil.rmtree(config._paper_lib_figures, ignore_errors=True)

@@ -166,21 +166,15 @@ def run_notebooks(paths, jobs: int, timeout: int, progress=print) -> Report:
     in place (see :func:`execute_notebook`); raise PaperLibError naming every failed one."""
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
-    from .method._memo import CACHE_ENV
+    from .method._memo import CACHE_ENV, default_store
     from .present.reference import CHANGES_ENV
 
     paths = [Path(p) for p in paths]
-    if jobs > 1:
-        # The notebooks share the cores; each model's sweep stays in its kernel (the same
-        # results, bit for bit: see paper_lib.method.clustering).
-        os.environ["LOKY_MAX_CPU_COUNT"] = "1"
     kernel_dir = tempfile.mkdtemp(prefix="paper_lib_kernels_")
     fd, log = tempfile.mkstemp(prefix="paper_lib_changes_", suffix=".jsonl")
     os.close(fd)
     os.environ[CHANGES_ENV] = log
-    own_cache = CACHE_ENV not in os.environ  # the kernels share the run's fits (paper_lib.method._memo)
-    if own_cache:
-        os.environ[CACHE_ENV] = tempfile.mkdtemp(prefix="paper_lib_cache_")
+    os.environ.setdefault(CACHE_ENV, str(default_store()))  # the kernels share their fits (paper_lib.method._memo)
     meta = {p: settings(p) for p in paths}
     order = sorted(paths, key=lambda p: (bool(meta[p].get("requires")), not meta[p].get("long"), paths.index(p)))
     seconds, notebooks, failed = {}, {}, []
@@ -203,9 +197,61 @@ def run_notebooks(paths, jobs: int, timeout: int, progress=print) -> Report:
     finally:
         os.environ.pop(CHANGES_ENV, None)
         os.unlink(log)
-        if own_cache:
-            shutil.rmtree(os.environ.pop(CACHE_ENV), ignore_errors=True)
         shutil.rmtree(kernel_dir, ignore_errors=True)
     if failed:
         raise PaperLibError("; ".join(failed))
     return Report(seconds, notebooks, figures)
+
+
+#: The README's blocks that are notebook outputs: marker -> (notebook, the one code cell's call).
+#: ``make figures`` writes them into README.md between ``<!-- begin: name -->`` and
+#: ``<!-- end: name -->``; ``tests/test_readme.py`` checks that they are equal.
+README_BLOCKS = {
+    "protocol": ("08_claims", "tables.protocol_table(claims.PROTOCOL_V2)"),
+    "amendments": ("08_claims", "tables.amendments_table("),
+    "tally": ("08_claims", "tables.tallies_side_by_side("),
+    "rescience": ("08_claims", "tables.rescience_table("),
+    "verdicts": ("08_claims", 'tables.verdict_table(matrix, "v2"))'),
+    "verdicts v1": ("08_claims", 'tables.verdict_table(matrix, "v1"))'),
+    "moved": ("08_claims", "tables.moved_table("),
+    "findings": ("08_claims", "tables.findings("),
+}
+README = NOTEBOOK_DIR.parent / "README.md"
+
+
+def markdown_output(nb: dict, call: str) -> str:
+    """The Markdown output of the one code cell of notebook ``nb`` (as JSON) whose source has ``call``."""
+    (cell,) = [c for c in nb["cells"] if c["cell_type"] == "code" and call in "".join(c["source"])]
+    (out,) = [o for o in cell["outputs"] if "text/markdown" in o.get("data", {})]
+    return "".join(out["data"]["text/markdown"]).strip()
+
+
+def readme_blocks(readme: str) -> dict:
+    """{marker: the README's text between its begin and end markers}."""
+    import re
+
+    return {m.group(1): m.group(2).strip() for m in
+            re.finditer(r"<!-- begin: ([^>]+?) -->\n(.*?)<!-- end: \1 -->", readme, re.S)}
+
+
+def sync_readme() -> list[str]:
+    """Write the notebooks' outputs into the README's blocks (:data:`README_BLOCKS`); return
+    the markers that changed."""
+    text = README.read_text()
+    new, changed = text, []
+    notebooks = {}
+    for marker, (name, call) in README_BLOCKS.items():
+        nb = notebooks.setdefault(name, json.loads((NOTEBOOK_DIR / f"{name}.ipynb").read_text()))
+        block = markdown_output(nb, call)
+        old = readme_blocks(new).get(marker)
+        if old is None:
+            raise PaperLibError(f"README.md has no block '<!-- begin: {marker} -->' ... '<!-- end: {marker} -->'")
+        if old != block:
+            start = new.index(f"<!-- begin: {marker} -->\n") + len(f"<!-- begin: {marker} -->\n")
+            end = new.index(f"<!-- end: {marker} -->", start)
+            new = new[:start] + block + "\n" + new[end:]
+            changed.append(marker)
+    if changed:
+        with atomic_path(README) as tmp:
+            tmp.write_text(new)
+    return changed

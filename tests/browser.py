@@ -1,4 +1,4 @@
-"""The explorer notebook as people use it: JupyterLab in a real (headless) Chromium.
+"""The explorer notebook and the website as people use them, in a real (headless) Chromium.
 
 ``explore_in_jupyterlab(screenshot)`` starts JupyterLab on 127.0.0.1 (a free port, a token, its
 own configuration, runtime and settings folders, no browser of its own), opens a copy of
@@ -6,6 +6,11 @@ own configuration, runtime and settings folders, no browser of its own), opens a
 moves the k slider, and returns what it saw; every wait is bounded, and the server is stopped
 whatever happens. ``python tests/browser.py figures/screenshot_explorer.png`` makes the README's
 screenshot the same way.
+
+``visit_site(folder, screenshots)`` serves a built site (``make site``) on 127.0.0.1 and opens
+every page: what the console said, which requests failed or left the machine, which images did
+not load, and how much each 3D viewer's canvas varies (0 for a blank one).
+``python tests/browser.py --site build/site`` makes the README's two screenshots of it.
 """
 from __future__ import annotations
 
@@ -18,14 +23,22 @@ import subprocess
 import sys
 import tempfile
 import time
+import threading
 import urllib.request
+from functools import partial
+from html.parser import HTMLParser
+from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
+from urllib.parse import unquote, urlsplit
 
 ROOT = Path(__file__).resolve().parents[1]
 NOTEBOOK = ROOT / "notebooks" / "13_explorer.ipynb"
 SUMMARY = ".paper-lib-explorer-summary"  # paper_lib.present.explorer.SUMMARY_CLASS
 CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
                  "--disable-background-networking", "--disable-component-update", "--disable-sync"]
+# WebGL in headless Chromium without a GPU: SwiftShader through ANGLE (no --disable-gpu).
+WEBGL_ARGS = [a for a in CHROMIUM_ARGS if a != "--disable-gpu"] + ["--enable-unsafe-swiftshader", "--use-angle=swiftshader"]
+PANEL = ".paper-lib-explorer-3d"  # paper_lib.present.explorer.PANEL_CLASS
 
 
 def chromium() -> str | None:
@@ -90,7 +103,7 @@ def explore_in_jupyterlab(screenshot: Path, timeout: float = 120.0) -> dict:
     try:
         _wait_until_up(f"{base}/api/status?token={token}", server, 60)
         with sync_playwright() as pw:
-            browser = pw.chromium.launch(executable_path=chromium(), args=CHROMIUM_ARGS, timeout=60_000)
+            browser = pw.chromium.launch(executable_path=chromium(), args=WEBGL_ARGS, timeout=60_000)
             try:
                 page = browser.new_page(viewport={"width": 1400, "height": 1150})
                 page.set_default_timeout(timeout * 1000)
@@ -119,6 +132,11 @@ def explore_in_jupyterlab(screenshot: Path, timeout: float = 120.0) -> dict:
                 page.locator(SUMMARY).first.scroll_into_view_if_needed()
                 screenshot.parent.mkdir(parents=True, exist_ok=True)
                 page.screenshot(path=str(screenshot))
+                page.get_by_role("button", name="3D panel").click()
+                canvas = page.frame_locator(f"{PANEL} iframe").locator("canvas").first
+                canvas.wait_for()
+                page.wait_for_timeout(1500)  # vtk.js draws after its first frame
+                panel_std = float(_pixels(canvas.screenshot()).std())
             finally:
                 browser.close()
     finally:
@@ -130,12 +148,130 @@ def explore_in_jupyterlab(screenshot: Path, timeout: float = 120.0) -> dict:
             server.wait()
         log.close()
         shutil.rmtree(work, ignore_errors=True)
-    return {"before": before, "after": after, "errors": errors, "screenshot": screenshot}
+    return {"before": before, "after": after, "errors": errors, "screenshot": screenshot, "panel_std": panel_std}
+
+
+SCREENSHOTS = {"landing": "screenshot_site.png", "viewer": "screenshot_viewer.png"}
+
+
+class _Quiet(SimpleHTTPRequestHandler):
+    def log_message(self, *args):
+        pass
+
+
+def _serve(folder: Path):
+    server = ThreadingHTTPServer(("127.0.0.1", 0), partial(_Quiet, directory=str(folder)))
+    threading.Thread(target=server.serve_forever, daemon=True).start()
+    return server
+
+
+def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
+    """Every page of a built site in Chromium. Returns per page its console errors, failed
+    requests, requests to any other host and unloaded images; per 3D viewer the standard
+    deviation of its canvas's pixels; and where the two screenshots went."""
+    from playwright.sync_api import sync_playwright
+
+    pages = sorted(p.relative_to(folder).as_posix() for p in folder.rglob("*.html") if not p.match("viewers/*"))
+    viewers = sorted(p.relative_to(folder).as_posix() for p in folder.glob("viewers/*.html"))
+    server = _serve(folder)
+    base = f"http://127.0.0.1:{server.server_address[1]}/"
+    seen = {"pages": {}, "viewers": {}}
+    screenshots.mkdir(parents=True, exist_ok=True)
+    try:
+        with sync_playwright() as pw:
+            browser = pw.chromium.launch(executable_path=chromium(), args=WEBGL_ARGS, timeout=60_000)
+            try:
+                for name in pages + viewers:
+                    page = browser.new_page(viewport={"width": 1300, "height": 900})
+                    page.set_default_timeout(timeout * 1000)
+                    got = {"console": [], "failed": [], "outside": [], "images": []}
+                    page.on("console", lambda m, got=got: got["console"].append(m.text) if m.type == "error" else None)
+                    page.on("pageerror", lambda e, got=got: got["console"].append(str(e)))
+                    page.on("requestfailed", lambda r, got=got: got["failed"].append(r.url))
+                    page.on("response", lambda r, got=got: got["failed"].append(f"{r.status} {r.url}") if r.status >= 400 else None)
+                    page.on("request", lambda r, got=got: None if r.url.startswith((base, "data:", "blob:", "about:"))
+                            else got["outside"].append(r.url))
+                    page.goto(base + name, wait_until="load")
+                    if name in viewers:
+                        canvas = page.locator("canvas").first
+                        canvas.wait_for()
+                        page.wait_for_timeout(1500)  # vtk.js draws after its first frame
+                        shot = canvas.screenshot()
+                        seen["viewers"][name] = float(_pixels(shot).std())
+                        if name.endswith("patches_walk.html"):
+                            page.screenshot(path=str(screenshots / SCREENSHOTS["viewer"]))
+                    else:
+                        got["images"] = page.eval_on_selector_all(
+                            "img", "imgs => imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src)")
+                        if name == "index.html":
+                            page.screenshot(path=str(screenshots / SCREENSHOTS["landing"]))
+                    seen["pages"][name] = got
+                    page.close()
+            finally:
+                browser.close()
+    finally:
+        server.shutdown()
+        server.server_close()
+    seen["screenshots"] = {k: screenshots / v for k, v in SCREENSHOTS.items()}
+    return seen
+
+
+def _pixels(png: bytes):
+    import imageio.v3 as iio
+
+    return iio.imread(png)[..., :3].astype(float)
+
+
+class _Links(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.links, self.ids = [], set()
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if attrs.get("id"):
+            self.ids.add(attrs["id"])
+        for key in ("href", "src"):
+            if tag in ("a", "img", "link", "script", "iframe") and attrs.get(key):
+                self.links.append(attrs[key])
+
+
+def broken_links(folder: Path) -> list[str]:
+    """Every link of the site's pages to a file of the site that does not exist, or to an
+    anchor its page does not have: 'page: link'."""
+    parsed = {}
+
+    def parse(path):
+        if path not in parsed:
+            p = _Links()
+            p.feed(path.read_text(errors="replace"))
+            parsed[path] = p
+        return parsed[path]
+
+    broken = []
+    for page in sorted(folder.rglob("*.html")):
+        if page.match("viewers/*"):
+            continue
+        for link in parse(page).links:
+            target = urlsplit(link)
+            if target.scheme or target.netloc or link.startswith(("mailto:", "data:", "javascript:")):
+                continue
+            path = (page.parent / unquote(target.path)).resolve() if target.path else page
+            if path.is_dir():
+                path = path / "index.html"
+            if not path.exists() or (target.fragment and path.suffix == ".html"
+                                     and target.fragment not in parse(path).ids):
+                broken.append(f"{page.relative_to(folder)}: {link}")
+    return broken
 
 
 if __name__ == "__main__":
     why = missing()
     if why:
         sys.exit(f"cannot run the browser: {why}")
-    seen = explore_in_jupyterlab(Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "figures" / "screenshot_explorer.png")
-    print(seen)
+    if sys.argv[1:2] == ["--site"]:
+        site = visit_site(Path(sys.argv[2]) if len(sys.argv) > 2 else ROOT / "build" / "site", ROOT / "figures")
+        print(site["screenshots"], site["viewers"])
+    else:
+        seen = explore_in_jupyterlab(Path(sys.argv[1]) if len(sys.argv) > 1 else ROOT / "figures" / "screenshot_explorer.png")
+        print(seen)

@@ -29,7 +29,9 @@ class Toy:
         self.data_period_ = None if data_period is None else type("P", (), {"frames": data_period})()
         self.cost_curve_ = cost_curve
 
+    frame_time_ = 1 / 120
     transitions_ = property(lambda self: self.chain_.transitions_)
+    n_frames_ = property(lambda self: sum(len(s) for s in self._sequences))
     occupancy_ = property(lambda self: self.chain_.occupancy_)
     natural_k_ = property(lambda self: self.cost_curve_.natural_k)
 
@@ -260,7 +262,7 @@ def test_period_claims_are_not_testable_without_a_period():
 
 def judgement(verdict):
     c = claims.Claim("2a", "-", "-", "-", verdict)
-    return claims.Judgement({"paper_k": 25, "natural_k": 9}, {"2a": {"paper_k": c, "natural_k": c}}, None, ())
+    return claims.Judgement({"paper_k": 25, "natural_k": 9}, {"v2": {"2a": {"paper_k": c, "natural_k": c}}}, None, ())
 
 
 def test_a_verdict_that_differs_between_seeds_is_unstable():
@@ -273,13 +275,117 @@ def test_a_verdict_that_differs_between_seeds_is_unstable():
     assert (row["id"], row["number"], row["part"], row["headline"]) == ("2a", 2, "a", "paper_k")
 
 
-def test_every_protocol_rule_names_a_headline_k():
-    assert {r.headline for r in claims.PROTOCOL} <= {"paper_k", "natural_k"}
-    assert [r.claim for r in claims.PROTOCOL] == ["1a", "1b", "2a", "2b", "3", "4", "5a", "5b", "6", "7"]
+def test_every_protocol_rule_names_a_headline_k_and_v2_amends_v1_in_the_open():
+    for rules in (claims.PROTOCOL_V1, claims.PROTOCOL_V2):
+        assert {r.headline for r in rules} <= {"paper_k", "natural_k"}
+    assert [r.claim for r in claims.PROTOCOL_V1] == ["1a", "1b", "2a", "2b", "3", "4", "5a", "5b", "6", "7"]
+    assert [r.claim for r in claims.PROTOCOL_V2] == ["1a", "1b", "2a", "2b", "3a", "3b", "4", "5a", "5b", "6a", "6b",
+                                                      "7a", "7b"]
+    assert claims.PROTOCOL is claims.PROTOCOL_V2
+    for a in claims.AMENDMENTS:  # each change says what, from which sentence of the paper, and why
+        assert a.v1 and a.v2 and a.sentence.startswith('"') and a.why
 
 
 @pytest.mark.parametrize("verdicts, expected", [((True, True), HOLDS), ((True, False), PARTLY), ((False, False), FAILS)])
 def test_verdict_from_conditions(verdicts, expected):
-    from paper_lib.analysis.claims.judge import _verdict
+    from paper_lib.analysis.claims.judge_v1 import _verdict
 
     assert _verdict(*verdicts) == expected
+
+
+# --- protocol v2 --------------------------------------------------------------------------------
+
+from paper_lib.analysis.claims import judge_v2  # noqa: E402
+
+K48 = np.arange(1, 49)
+
+
+@pytest.mark.parametrize("costs, kind, verdict", [
+    (K48 ** -1.0, "walk", FAILS),  # no elbow anywhere: the claim's premise fails
+    (np.where(K48 <= 36, K48 ** -2.0, 36.0 ** -2.0 * (K48 / 36) ** -0.2), "walk", HOLDS),  # at 36: v1 could not see it
+    (np.where(K48 <= 10, K48 ** -2.0, 10.0 ** -2.0 * (K48 / 10) ** -0.2), "walk", PARTLY),  # an elbow, elsewhere
+])
+def test_claim_1a_v2_scores_no_elbow_as_failing_and_sees_the_whole_band(costs, kind, verdict):
+    c = judge_v2.natural_k_of(Toy([loop([0, 1], 3)], cost_curve=curve(costs)), kind)
+    assert c.verdict == verdict
+    if verdict == HOLDS:
+        assert 36 in c.figures["elbows at k"] and c.figures["band measured"] == [24, 36]
+        assert claims.natural_k_of(Toy([loop([0, 1], 3)], cost_curve=curve(costs)), kind).verdict == PARTLY  # v1: blind
+
+
+def test_claims_3b_and_6b_are_not_testable_without_a_start_up():
+    steady = Toy([loop(range(4), 5)], onset=0, data_period=20)
+    for c in (judge_v2.startup_quickly(steady), judge_v2.startup_clusters(steady)):
+        assert c.verdict == NOT_TESTABLE and "no start-up" in c.figures["why not testable"]
+    walk = Toy([np.r_[[4] * 60, [5] * 60, loop(range(4), 5)]], onset=120, data_period=20)  # 1 s of start-up
+    assert judge_v2.startup_quickly(walk).verdict == HOLDS
+    assert judge_v2.startup_clusters(walk).verdict == HOLDS  # both off-cycle clusters are start-up
+    assert judge_v2.settles(walk).verdict == HOLDS and judge_v2.cycle_share(walk).verdict == HOLDS  # 4 of 6: 67%
+
+
+def test_claim_4_v2_is_the_period_at_k_alone():
+    class AtK(Toy):
+        def with_clusters(self, k):
+            return self
+
+    walk = AtK([loop(range(4), 5)], data_period=20)
+    assert judge_v2.period_at(walk, sweep([0.5] * 7 + [1.02] * 31), 30).verdict == HOLDS  # not singled out: holds
+    assert judge_v2.period_at(walk, sweep([0.5] * 7 + [1.02] * 31), 5).verdict == FAILS
+    assert judge_v2.period_at(walk, sweep([1.02] * 38), 9).figures["passes each cluster once"]
+
+
+def test_claim_5b_v2_is_not_testable_on_too_few_strides():
+    short = Toy([loop(range(4), 5, repeats=1)], data_period=20)  # 20 frames: one period
+    ratio = np.ones(39)
+    ratio[20] = 2.1
+    assert claims.period_multiples(short, sweep(ratio), 9).verdict == HOLDS  # v1 judges an impossible case
+    c = judge_v2.period_multiples(short, sweep(ratio), 9)
+    assert c.verdict == NOT_TESTABLE and "holds 1.00 of its periods" in c.figures["why not testable"]
+    assert judge_v2.period_multiples(PERIODIC, sweep(ratio), 9).verdict == HOLDS  # 6 periods
+
+
+class Interpolated(Toy):
+    """Claim 7's face (v2): poses are numbers whose size is their bone-length error; key frames
+    have error ``key``, the frames between them ``between``; projection scales by ``shrink``."""
+
+    def __init__(self, key, between, shrink, outside=0.01):
+        super().__init__([loop(range(4), 5)], data_period=20)
+        self.key, self.between, self.shrink, self.outside = key, between, shrink, outside
+        self.patch_variance_kept, self.n_modes_ = 1.0, 3
+        self.patches_ = (type("Patch", (), {"eigenvalues": np.ones(3)})(),)
+        self.reduced_ = np.array([[0.0], [1.0]])
+
+    def cycle_dwell_times(self):
+        return np.full(4, 5.0)
+
+    def key_frames(self):
+        return np.full((4, 1), self.key)
+
+    def synthesize(self, project=True):
+        B = np.full((20, 1), self.between)
+        return B * self.shrink if project else B
+
+    def closest_allowable(self, B):
+        return B * self.shrink, None
+
+    def distance_to_model(self, B):
+        return np.full(len(B), self.outside)
+
+    def poses(self, B):
+        return B
+
+    def bone_length_error(self, poses):
+        return np.abs(poses).mean(axis=1)
+
+
+@pytest.mark.parametrize("key, between, shrink, a, b", [
+    (1.0, 1.2, 0.5, HOLDS, HOLDS),  # deforms, and projection halves it
+    (1.0, 1.2, 0.99, HOLDS, FAILS),  # deforms, projection barely helps
+    (1.0, 1.0, 0.5, PARTLY, NOT_TESTABLE),  # outside the model but no extra bone error: nothing for 7b to remove
+])
+def test_claim_7_v2_deformity_first_then_projection(monkeypatch, key, between, shrink, a, b):
+    from paper_lib.analysis.claims import measures
+
+    monkeypatch.setattr(measures, "phase_matched_error", lambda model, *Bs: [float(np.abs(B).mean()) for B in Bs])
+    model = Interpolated(key, between, shrink)
+    assert (judge_v2.deformity(model).verdict, judge_v2.projection(model).verdict) == (a, b)

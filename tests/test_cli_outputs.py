@@ -94,7 +94,7 @@ def test_claims_on_a_motion_without_a_cycle_are_not_testable_not_a_crash(gesture
     out = run("claims", str(gesture_bvh), "--json", "--seeds", "1")
     assert out.returncode == 0, out.stderr
     result = strict_json(out.stdout)
-    assert result["kind"] == "walk"  # a path has no description: the walk's k
+    assert result["kind"] is None  # a path has no description
     by_id = {c["id"]: c for c in result["claims"]}
-    for n in ("3", "4", "5a", "5b", "7"):
+    for n in ("3a", "4", "5a", "5b", "7a", "7b"):
         assert set(by_id[n]["verdicts"].values()) == {"not testable"}

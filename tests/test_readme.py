@@ -6,17 +6,13 @@ ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text()
 
 
-def _markdown_output(nb, call):
-    """The Markdown output of the one code cell of ``nb`` that calls ``call``."""
-    (cell,) = [c for c in nb["cells"] if c["cell_type"] == "code" and call in "".join(c["source"])]
-    (out,) = [o for o in cell["outputs"] if "text/markdown" in o.get("data", {})]
-    return "".join(out["data"]["text/markdown"]).strip()
+def test_readme_results_are_the_notebooks_outputs():
+    from paper_lib.runner import README_BLOCKS, markdown_output, readme_blocks
 
-
-def test_readme_claims_tables_are_the_claims_notebook_output():
-    nb = json.loads((ROOT / "notebooks" / "08_claims.ipynb").read_text())
-    for call in ("tables.protocol_table(", "tables.tally_table(", "tables.verdict_table("):
-        assert _markdown_output(nb, call) in README, call
+    blocks = readme_blocks(README)
+    for marker, (name, call) in README_BLOCKS.items():
+        nb = json.loads((ROOT / "notebooks" / f"{name}.ipynb").read_text())
+        assert blocks.get(marker) == markdown_output(nb, call), marker
 
 
 def test_gallery_shows_every_figure():

@@ -23,7 +23,7 @@ def available() -> bool:
 
 def fit_hmm(model, n_iter: int = 50, random_state: int = 0, ridge: float = 1e-3):
     """A full-covariance GaussianHMM fitted to the model's reduced sequences, initialised
-    from its patches and chain. Returns (hmm, Viterbi labels, MarkovChain of hmm.transmat_)."""
+    from its patches and chain. Returns (hmm, Viterbi labels, MarkovChain of ``hmm.transmat_``)."""
     if not available():
         raise PaperLibError("hmmlearn is not installed: pip install -c constraints.txt -e '.[peers]'")
     from hmmlearn.hmm import GaussianHMM

@@ -25,8 +25,9 @@ PAPER_SETS = ("run", "run_pair", "walk")
 
 @lru_cache(maxsize=None)
 def motions(name: str):
-    """The motions of data set ``name`` ("run", "run_pair", "walk", ...) or of one trial id."""
-    return tuple(load_trial(t) for t in TRIALS.get(name, (name,)))
+    """The motions of data set ``name`` ("run", "run_pair", "walk", ...), of one trial id, or of
+    several joined by "+" ("09_01+09_03+09_07")."""
+    return tuple(load_trial(t) for t in TRIALS.get(name, tuple(name.split("+"))))
 
 
 def model(name: str, **params) -> MotionModel:

@@ -1,13 +1,14 @@
 """The paper's method, one module per step (sections 2-3.4), and :class:`MotionModel`, which
 runs them all:
 
-1-2. :mod:`.shapes`      shape vectors and alignment
-3.   :mod:`.pdm`         the linear Point Distribution Model
-4.   :mod:`.clustering`  k-means cost curve and the natural number of clusters
-5.   :mod:`.csspdm`      fuzzy k-means and one PCA patch per cluster
-6-7. :mod:`.markov`      the transition matrix and the highest-probability cycle
-     :mod:`.periods`     the data's period and the model's
-8.   :mod:`.playback`    key frames, interpolation, projection
+* steps 1-2, :mod:`.shapes`: shape vectors and alignment;
+* step 3, :mod:`.pdm`: the linear Point Distribution Model;
+* step 4, :mod:`.clustering`: k-means cost curve and the natural number of clusters;
+* steps 1-4 together, :mod:`.space`: the shape space, fitted once for every k;
+* step 5, :mod:`.csspdm`: fuzzy k-means and one PCA patch per cluster;
+* steps 6-7, :mod:`.markov`: the transition matrix and the highest-probability cycle;
+  :mod:`.periods`: the data's period and the model's;
+* step 8, :mod:`.playback`: key frames, interpolation, projection.
 
 This layer imports only :mod:`paper_lib.data` and the package's helpers, never the
 analyses or the presentation.

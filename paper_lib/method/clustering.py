@@ -51,11 +51,6 @@ class CostCurve:
         """gains[i] = cost(ks[i]) - cost(ks[i] + 1)."""
         return -np.diff(self.costs)
 
-    @property
-    def threshold(self) -> float:
-        """The gain below which a further cluster does not count (rule "gain")."""
-        return self.tol * self.costs[0]
-
     def cost_at(self, k: int) -> float:
         return float(self.costs[int(np.flatnonzero(self.ks == k)[0])])
 

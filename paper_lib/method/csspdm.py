@@ -51,7 +51,7 @@ def _pairwise_sum(a, start: int = 0, n: int | None = None) -> np.ndarray:
 
 
 def squared_distances(B, centres, work=None) -> np.ndarray:
-    """|B_i - c_j|^2 (n, k), bit for bit ``((B[:, None] - centres[None]) ** 2).sum(axis=2)``
+    """``|B_i - c_j|^2`` (n, k), bit for bit ``((B[:, None] - centres[None]) ** 2).sum(axis=2)``
     (tested) but summed one coordinate at a time: several times faster for few coordinates.
     ``work``: a (t, n, k) array to compute in (a loop's own, to save allocating one per call)."""
     B, centres = np.asarray(B, dtype=float), np.asarray(centres, dtype=float)

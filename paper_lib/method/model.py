@@ -23,7 +23,7 @@ from ..data.bvh import Motion
 from ..errors import ParameterError
 from .csspdm import CSSPDM
 from .markov import MarkovChain, chain_of_order, runs
-from .periods import gait_onset
+from .periods import EQUAL_PERIOD, gait_onset
 from .playback import CURVES, bone_length_error, through_keys
 from .space import ShapeSpace
 
@@ -77,16 +77,20 @@ class MotionModel:
     progress : bool, default False
         Show a progress bar for the cost-curve sweep.
 
-    Attributes (after fit)
-    ----------------------
-    space_ (the shape space of steps 1-4, shared by every model at another k), and from it
-    motions_, body_ (the first motion's skeleton: names, parents, bone lengths), template_
-    (the first motion: skeleton and rest pose of BVH exports), velocity_ (the root's mean
-    horizontal velocity in steady gait, units per second), training_, pdm_, reduced_ (N, t),
-    cost_curve_, natural_k_, data_period_ (None when the reduced trajectory shows no period),
-    frame_time_; steps 5-7: n_clusters_, csspdm_, labels_ (N,), chain_ (of the model's order),
-    transitions_ and occupancy_ (the first-order chain over frames), cycle_,
-    cycle_period_frames_.
+    Attributes
+    ----------
+    space_ : ShapeSpace
+        The shape space of steps 1-4, fitted by :meth:`fit` and shared by every model at
+        another k.
+    motions_, body_, template_, velocity_, training_, pdm_, reduced_, cost_curve_, natural_k_, data_period_, frame_time_
+        Steps 1-4, from ``space_``: the motions; the first motion's skeleton (names,
+        parents, bone lengths); the first motion itself (skeleton and rest pose of BVH
+        exports); the root's mean horizontal velocity in steady gait (units per second); the
+        training set; the linear PDM; the reduced data (N, t); the cost curve; the natural
+        k; the data's period (None when the reduced trajectory shows none); the frame time.
+    n_clusters_, csspdm_, labels_, chain_, transitions_, occupancy_, cycle_, cycle_period_frames_
+        Steps 5-7: k; the CSSPDM; the frames' clusters (N,); the chain of the model's order;
+        the first-order chain's matrix and occupancy over frames; the cycle; its period.
     """
 
     def __init__(self, alignment="root-horizontal", variance_kept=0.95, size="auto", n_clusters=None, k_max=40,
@@ -189,7 +193,7 @@ class MotionModel:
 
     @property
     def spectrum_(self) -> np.ndarray:
-        """The linear PDM's eigenvalues, every mode (the first n_modes_ are kept)."""
+        """The linear PDM's eigenvalues, every mode (the first ``n_modes_`` are kept)."""
         return self.pdm_.spectrum_
 
     @property
@@ -422,7 +426,7 @@ class MotionModel:
                        "cycle playback; try a smaller k")
             return out
         error = self.period_error()
-        if np.isfinite(error) and abs(error) > 0.2:
+        if np.isfinite(error) and abs(error) > EQUAL_PERIOD:
             out.append(f"the model's period ({self.cycle_period_frames_:.1f} frames) differs from the data's "
                        f"({self.data_period_.frames}) by {error:+.0%}: the cycle may take a short cut where the "
                        f"motion's loop crosses itself; try order 2 or a larger k")

@@ -3,7 +3,7 @@
 PCA of the aligned training shapes: x = mean + P b. The t modes kept are the fewest whose
 eigenvalues hold ``variance_kept`` of the total variance (the paper's t is lost with its
 sections 3.1-3.2). The closest allowable shape to x' clips b = P^T (x' - mean) to
-|b_j| <= c sqrt(lambda_j) (c = ``bound``, 3 in the paper) and reconstructs it.
+``|b_j| <= c sqrt(lambda_j)`` (c = ``bound``, 3 in the paper) and reconstructs it.
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ class LinearPDM:
     variance_kept : float in (0, 1], default 0.95
         Fraction of the total variance the kept modes must explain.
     bound : float > 0, default 3.0
-        Limit c of |b_j| <= c sqrt(lambda_j).
+        Limit c of ``|b_j| <= c sqrt(lambda_j)``.
 
     Attributes
     ----------
@@ -74,7 +74,7 @@ class LinearPDM:
         return self.mean_ + B @ self.modes_
 
     def clip(self, B) -> np.ndarray:
-        """Clip each coefficient to |b_j| <= c sqrt(lambda_j)."""
+        """Clip each coefficient to ``|b_j| <= c sqrt(lambda_j)``."""
         return np.clip(B, -self.limits_, self.limits_)
 
     def closest_allowable(self, X) -> np.ndarray:

@@ -24,6 +24,11 @@ from ..errors import ParameterError
 from .._validation import as_data_matrix, check_range
 
 
+#: Two periods within this fraction of each other count as equal (the claims protocol's
+#: tolerance for claim 4, and the model's period warning).
+EQUAL_PERIOD = 0.1
+
+
 @dataclass(frozen=True)
 class PeriodEstimate:
     frames: int

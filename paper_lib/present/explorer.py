@@ -8,12 +8,17 @@ the cost curve; a change of k asks the space for the model at k, which refits st
 (:meth:`ShapeSpace.at <paper_lib.method.space.ShapeSpace.at>`), so the panels redraw in well
 under a second. :meth:`Explorer.figure` and :meth:`Explorer.summary`
 draw without widgets (for nbval and the committed outputs); :meth:`Explorer.widget` adds the
-ipywidgets controls when run live.
+ipywidgets controls when run live, and a 3D panel (:meth:`Explorer.scene_html`, switched on by
+its button): the trajectory you can turn, a standalone vtk.js page in an iframe that needs no
+network. It shows only where the widgets run (JupyterLab, Notebook, VS Code with a kernel); on
+a static page (the website, GitHub) the panels are the saved pictures, and the site has its own
+3D page.
 """
 
 from __future__ import annotations
 
 from functools import lru_cache
+from html import escape
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -23,11 +28,13 @@ from ..errors import ParameterError
 from ..method.clustering import natural_k
 from ..method.shapes import ALIGNMENTS
 from ..method.space import ShapeSpace
+from . import render
 from .figures import draw_patches, stick_figures, styled
 
 VARIANCES = (0.8, 0.9, 0.95, 0.99)
 TOLERANCES = (0.02, 0.01, 0.005, 0.002, 0.001)
 SUMMARY_CLASS = "paper-lib-explorer-summary"  # the browser test reads this text
+PANEL_CLASS = "paper-lib-explorer-3d"  # and looks for the 3D panel's canvas here
 
 
 @lru_cache(maxsize=32)
@@ -114,6 +121,12 @@ class Explorer:
         fig.tight_layout()
         return fig
 
+    def scene_html(self) -> str:
+        """The trajectory through modes 1-3 with the cycle's key frames (Figure 8) as a page you
+        can turn (:func:`~paper_lib.present.render.scene_html`)."""
+        m = self.model
+        return render.scene_html(render.trajectory_scene(m.reduced_[:, :3], m.key_frames()[:, :3], size=(700, 480)))
+
     def widget(self):
         """ipywidgets controls and the panels, redrawn on every change (needs a live kernel)."""
         import ipywidgets as w
@@ -127,9 +140,16 @@ class Explorer:
             "k": w.IntSlider(value=self.model.n_clusters_, min=2, max=40, description="k", continuous_update=False),
         }
         natural = w.Button(description="k = natural k")
+        show_3d = w.ToggleButton(value=False, description="3D panel", tooltip="the trajectory in 3D (a second per redraw)")
         summary = w.HTML(self.summary())
         summary.add_class(SUMMARY_CLASS)
         out = w.Output()
+        panel = w.HTML()
+        panel.add_class(PANEL_CLASS)
+
+        def draw_3d(*_):
+            panel.value = (f'<iframe srcdoc="{escape(self.scene_html(), quote=True)}" width="100%" height="490" '
+                           'style="border: 0"></iframe>' if show_3d.value else "")
 
         def redraw(*_):
             for name, control in controls.items():
@@ -139,6 +159,7 @@ class Explorer:
                 out.clear_output(wait=True)
                 display(self.figure())
                 plt.close("all")
+            draw_3d()
 
         def to_natural(_):
             self.k = None
@@ -147,6 +168,7 @@ class Explorer:
         for control in controls.values():
             control.observe(redraw, names="value")
         natural.on_click(to_natural)
+        show_3d.observe(draw_3d, names="value")
         redraw()
         return w.VBox([w.HBox([controls["trial"], controls["alignment"], controls["variance_kept"]]),
-                       w.HBox([controls["tol"], controls["k"], natural]), summary, out])
+                       w.HBox([controls["tol"], controls["k"], natural, show_3d]), summary, out, panel])

@@ -342,32 +342,34 @@ VERDICT_MARKS = {"holds": "✓", "partly": "~", "does not hold": "✗", "unstabl
 
 
 @styled
-def fig19_verdict_matrix(matrix, claim_ids, k_names=("paper_k", "natural_k"), headline=None):
-    """Trials x claims, one panel per k name, each cell coloured by its verdict over the seeds;
-    ``headline`` (claim -> k name) outlines the cells of the k each claim is headlined at."""
+def fig19_verdict_matrix(matrix, version: str, claim_ids, headline: dict, sets=None, k_names=("paper_k", "natural_k")):
+    """Model sets x claims of one protocol version, one panel per k name, each cell coloured by
+    its verdict over the seeds; ``headline`` (claim -> k name) outlines the cells of the k each
+    claim is headlined at; ``sets`` default to the version's own."""
+    sets = list(sets or matrix.headline_sets(version))
     titles = {"paper_k": "at the paper's k (" + ", ".join(f"{kind} {k}" for kind, k in paper.CLUSTERS.items()) + ")",
               "natural_k": "at our natural k"}
-    fig, axes = plt.subplots(1, len(k_names), figsize=(4.2 * len(k_names), 0.45 * len(matrix.trials) + 1.8),
-                             squeeze=False)
+    fig, axes = plt.subplots(1, len(k_names), figsize=(0.42 * len(claim_ids) * len(k_names) + 2.4,
+                                                        0.45 * len(sets) + 1.8), squeeze=False)
     for ax, name in zip(axes[0], k_names):
-        for i, t in enumerate(matrix.trials):
+        for i, t in enumerate(sets):
             for j, c in enumerate(claim_ids):
-                v = matrix.verdict(t, c, name)
-                bold = headline is not None and headline[c] == name
+                v = matrix.verdict(t, c, name, version)
+                bold = headline[c] == name
                 ax.add_patch(plt.Rectangle((j, i), 1, 1, facecolor=VERDICT_COLOURS[v], edgecolor="black" if bold else "white",
                                            lw=1.6 if bold else 1.0))
                 ax.text(j + 0.5, i + 0.5, VERDICT_MARKS[v], ha="center", va="center", fontsize=10)
-        ax.set(xlim=(0, len(claim_ids)), ylim=(len(matrix.trials), 0), title=titles.get(name, name))
+        ax.set(xlim=(0, len(claim_ids)), ylim=(len(sets), 0), title=titles.get(name, name))
         ax.set_xticks(np.arange(len(claim_ids)) + 0.5, claim_ids)
-        ax.set_yticks(np.arange(len(matrix.trials)) + 0.5, [f"{t} {matrix.kinds[t]}" for t in matrix.trials])
+        ax.set_yticks(np.arange(len(sets)) + 0.5, [f"{t} {matrix.kinds[t]}" for t in sets])
         ax.tick_params(length=0)
         for side in ax.spines.values():
             side.set_visible(False)
     handles = [plt.Rectangle((0, 0), 1, 1, facecolor=c) for c in VERDICT_COLOURS.values()]
     fig.legend(handles, [f"{v} {VERDICT_MARKS[v]}" for v in VERDICT_COLOURS], loc="lower center",
                ncol=len(VERDICT_COLOURS), fontsize=8, frameon=False)
-    fig.suptitle(f"claims by trial over {len(matrix.seeds)} k-means seeds (black outline: the k the paper states "
-                 f"the claim at)", fontsize=9)
+    fig.suptitle(f"protocol {version}: claims by model over {len(matrix.seeds)} k-means seeds (black outline: the k the "
+                 f"paper states the claim at)", fontsize=9)
     fig.tight_layout(rect=(0, 0.07, 1, 0.95))
     return fig
 

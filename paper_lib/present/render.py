@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import ParameterError
+from .._atomic import atomic_path
 from .reference import figure_files
 
 SIDE_COLOURS = {"left": "#3b6fb6", "right": "#e08a2c", "centre": "#8c8c8c"}
@@ -86,17 +87,9 @@ def _root_centred(poses):
     return placed
 
 
-def render_strip(poses, body, *, slots=None, alpha=None, spacing=16.0, height=360,
-                 width_per_slot=150, bone_radius=0.4, joint_radius=0.6, travel=False) -> np.ndarray:
-    """Render poses (n, J, 3) of a :class:`~paper_lib.data.bvh.Body` side by side along +Z,
-    each centred on its root: an RGB image.
-
-    ``slots`` (one integer per pose, default 0..n-1) puts several poses in one place, and
-    ``alpha`` (one opacity per pose) ghosts some of them: e.g. a patch mean with its
-    +-3 sqrt(lambda_1) extremes behind it. With ``travel`` the poses stay where they are
-    along the ground (relative to the first one's root), as a walk that walks: the strip is
-    as wide as the distance covered, ``spacing`` units per ``width_per_slot`` pixels.
-    """
+def strip_scene(poses, body, *, slots=None, alpha=None, spacing=16.0, height=360,
+                width_per_slot=150, bone_radius=0.4, joint_radius=0.6, travel=False):
+    """The scene of :func:`render_strip` (a pyvista plotter), for a screenshot or a 3D export."""
     pv = _pyvista()
     alpha = np.ones(len(poses)) if alpha is None else np.asarray(alpha, dtype=float)
     if travel:
@@ -112,9 +105,27 @@ def render_strip(poses, body, *, slots=None, alpha=None, spacing=16.0, height=36
                      spacing, height, width_per_slot)
     for i in np.argsort(-alpha, kind="stable"):  # opaque bodies first, ghosts over them
         _add_body(plotter, *_body(pv, placed[i], body, bone_radius, joint_radius), float(alpha[i]))
+    return plotter
+
+
+def _screenshot(plotter) -> np.ndarray:
     image = plotter.screenshot(return_img=True)
     plotter.close()
     return image
+
+
+def render_strip(poses, body, **options) -> np.ndarray:
+    """Render poses (n, J, 3) of a :class:`~paper_lib.data.bvh.Body` side by side along +Z,
+    each centred on its root: an RGB image.
+
+    ``slots`` (one integer per pose, default 0..n-1) puts several poses in one place, and
+    ``alpha`` (one opacity per pose) ghosts some of them: e.g. a patch mean with its
+    +-3 sqrt(lambda_1) extremes behind it. With ``travel`` the poses stay where they are
+    along the ground (relative to the first one's root), as a walk that walks: the strip is
+    as wide as the distance covered, ``spacing`` units per ``width_per_slot`` pixels. The
+    other options (``height``, ``bone_radius``, ``joint_radius``) are :func:`strip_scene`'s.
+    """
+    return _screenshot(strip_scene(poses, body, **options))
 
 
 ANIMATIONS = (".gif", ".mp4")
@@ -162,9 +173,9 @@ def render_animation(path, sequences, body, fps: float, *, height=360, width_per
     return path
 
 
-def render_trajectory(points, key_points=None, *, size=(900, 700), radius=None) -> np.ndarray:
-    """Render a 3D trajectory (n, 3) as a tube coloured from dark (start) to light (end),
-    with optional key points as red spheres: an RGB image array."""
+def trajectory_scene(points, key_points=None, *, size=(900, 700), radius=None):
+    """A 3D trajectory (n, 3) as a tube coloured from dark (start) to light (end), with
+    optional key points as red spheres, in its bounding box: a pyvista plotter."""
     pv = _pyvista()
     points = np.asarray(points, dtype=float)
     extent = np.ptp(points, axis=0).max()
@@ -183,6 +194,63 @@ def render_trajectory(points, key_points=None, *, size=(900, 700), radius=None) 
     plotter.add_mesh(box.extract_all_edges(), color="#b0b0b0", line_width=1)
     centre = points.mean(axis=0)
     plotter.camera_position = [tuple(centre + np.array([1.6, 1.1, 1.9]) * extent), tuple(centre), (0, 0, 1)]
-    image = plotter.screenshot(return_img=True)
+    return plotter
+
+
+def render_trajectory(points, key_points=None, **options) -> np.ndarray:
+    """:func:`trajectory_scene` as an RGB image array."""
+    return _screenshot(trajectory_scene(points, key_points, **options))
+
+
+def patches_scene(points, patches, dims=(0, 1, 2), *, bound=3.0, size=(900, 700)):
+    """The patches of a CSSPDM in three modes of the reduced space (Figure 7 in 3D): each
+    patch the ellipsoid of +-``bound`` standard deviations of its own covariance projected
+    onto ``dims``, over the trajectory ``points`` (n, t) as a thin line."""
+    pv = _pyvista()
+    dims = list(dims)
+    path = np.asarray(points, dtype=float)[:, dims]
+    plotter = trajectory_scene(path, size=size, radius=np.ptp(path, axis=0).max() / 400)
+    colours = _colours(len(patches))
+    for patch, colour in zip(patches, colours):
+        cov = (patch.modes.T * patch.eigenvalues) @ patch.modes
+        values, vectors = np.linalg.eigh(cov[np.ix_(dims, dims)])
+        radii = bound * np.sqrt(np.clip(values, 0.0, None))
+        sphere = pv.Sphere(radius=1.0, theta_resolution=24, phi_resolution=16)
+        sphere.points = (sphere.points * np.maximum(radii, 1e-9 * radii.max())) @ vectors.T + patch.mean[dims]
+        plotter.add_mesh(sphere, color=colour, opacity=0.35, smooth_shading=True)
+    return plotter
+
+
+def _colours(n: int) -> list:
+    """``n`` distinct colours (matplotlib's tab20, repeated)."""
+    from matplotlib import colormaps
+
+    cmap = colormaps["tab20"]
+    return [cmap(i % 20)[:3] for i in range(n)]
+
+
+#: The one line of vtk.js's standalone page that asks the internet for its favicons.
+_FAVICONS = "[16,32,96,160,196].forEach("
+
+
+def scene_html(plotter) -> str:
+    """A plotter as a standalone HTML page you can turn (vtk.js, through trame-pyvista), which
+    loads nothing: the favicons vtk.js would fetch from the network are left out, and an empty
+    icon keeps the browser from asking the server for ``/favicon.ico``."""
+    from ..errors import PaperLibError
+
+    html = plotter.trame.export_html(None).getvalue()
     plotter.close()
-    return image
+    if html.count(_FAVICONS) != 1 or html.count("<head>") != 1:
+        raise PaperLibError(f"the vtk.js page no longer has one <head> and the favicon line {_FAVICONS!r} this "
+                            "export removes (a new trame-vtk?): it would ask the network for them")
+    return html.replace(_FAVICONS, "[].forEach(").replace("<head>", '<head><link rel="icon" href="data:,">')
+
+
+def export_scene(plotter, path) -> Path:
+    """Write :func:`scene_html` of a plotter to ``path`` (whole or not at all)."""
+    path = Path(path)
+    html = scene_html(plotter)
+    with atomic_path(path) as tmp:
+        tmp.write_text(html)
+    return path

@@ -1,5 +1,5 @@
 """The protocol's measures: what is measured on a fitted model for each claim, before any
-threshold is applied (:mod:`.judge` applies them).
+threshold is applied (:mod:`.judge_v1` applies them).
 
 A measure reads the model through its face only. When the data cannot support it (no
 period, no cycle, a k outside the sweep, too few k) it raises :class:`NotTestable` with the
@@ -13,9 +13,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...errors import PaperLibError
+from ...method.clustering import CostCurve, natural_k
 from ...method.markov import canonical_cycle
 from ..synthesis import body_height
-from .protocol import ELBOW_WINDOW, PERIOD_TOLERANCE, STRIDE_FRACTION
+from .protocol import ELBOW_WINDOW, MULTIPLE_STRIDES, PERIOD_TOLERANCE, STARTUP_SECONDS, STRIDE_FRACTION
 
 
 class NotTestable(PaperLibError):
@@ -57,6 +58,15 @@ def elbow_strength(curve, window: float = ELBOW_WINDOW):
     return np.array(out_k), np.array(out_e)
 
 
+def truncated(curve, k_max: int) -> CostCurve:
+    """The cost curve up to ``k_max`` (each k is its own fit, so the costs are the same), its
+    natural k by its rule re-read on that range."""
+    keep = curve.ks <= k_max
+    ks, costs = curve.ks[keep], curve.costs[keep]
+    return CostCurve(ks, costs, curve.rule, curve.tol, natural_k(ks, costs, curve.rule, curve.tol),
+                     curve.centres[:int(keep.sum())])
+
+
 def calibration(curve, k: int):
     """The tolerances (as fractions of cost(1)) for which the gain rule gives natural k = ``k``:
     (low, high], or None when no tolerance does (a later cluster buys more than the k-th)."""
@@ -84,7 +94,20 @@ def self_transitions(model) -> np.ndarray:
     return p[states]
 
 
-# --- claim 3: the chain's cycles and the start-up ------------------------------------------------
+# --- claims 3 and 6: the chain's cycles and the start-up -------------------------------------------
+
+def has_startup(model) -> bool:
+    """Whether the first training motion has a start-up: its gait onset comes at least
+    :data:`~.protocol.STARTUP_SECONDS` after its first frame."""
+    return model.gait_onset() * model.frame_time_ >= STARTUP_SECONDS
+
+
+def require_startup(model):
+    """Raise NotTestable when the motion has no start-up."""
+    if not has_startup(model):
+        raise NotTestable(f"the motion has no start-up (steady gait from {model.gait_onset() * model.frame_time_:.2f} "
+                          f"s, before {STARTUP_SECONDS:g} s)")
+
 
 @dataclass(frozen=True)
 class ChainCycle:
@@ -203,6 +226,21 @@ def k_enter(sweep: KSweep, tolerance: float = PERIOD_TOLERANCE):
     return int(sweep.ks[bad[-1] + 1]) if len(bad) else int(sweep.ks[0])
 
 
+def strides(model) -> float:
+    """How many of its own periods the training set holds (every sequence's frames)."""
+    require_period(model)
+    return model.n_frames_ / model.data_period_.frames
+
+
+def require_strides_for_multiples(model):
+    """Raise NotTestable when the training set is too short for any model period to reach a
+    multiple of the data's (claim 5b, v2)."""
+    n = strides(model)
+    if n < MULTIPLE_STRIDES:
+        raise NotTestable(f"the training set holds {n:.2f} of its periods: no model period can reach a multiple (a "
+                          f"ratio of {MULTIPLE_STRIDES:g} or more)")
+
+
 def period_error_at(sweep: KSweep, k: int) -> float:
     """The sweep's period error at k."""
     if k not in sweep.ks:
@@ -271,3 +309,36 @@ def projection_effect(model) -> Projection:
     projected = model.closest_allowable(raw)[0]
     bone = tuple(float(model.bone_length_error(model.poses(b)).mean()) for b in (raw, projected))
     return Projection(tuple(phase_matched_error(model, raw, projected)), bone)
+
+
+@dataclass(frozen=True)
+class Deformity:
+    """Claim 7's measures (v2) on one played cycle: the frames between its key frames against
+    the key frames themselves."""
+
+    key_bone_error: float  # mean bone-length error of the key frames
+    interpolated_bone_error: float  # of the frames between them (straight lines)
+    projected_bone_error: float  # of those frames after projection onto the closest allowable shape
+    distance: float  # mean distance of the interpolated frames to the allowable space, of the data's extent
+    local_modes: float  # mean local modes kept per patch
+    n_modes: int  # modes of the linear PDM (a patch keeping all of them is a box: projection only clips)
+
+
+def interpolation_deformity(model) -> Deformity:
+    """One cycle played with straight lines between its key frames (no projection): the
+    key frames' deformity against that of the frames between them, and the latter after
+    projection (claim 7, v2)."""
+    require_period(model, cycle=True)
+    played = model.synthesize(project=False)
+    knots = np.concatenate([[0.0], np.cumsum(model.cycle_dwell_times())])
+    between = ~np.isclose(np.arange(len(played))[:, None], knots[None], atol=1e-9).any(axis=1)
+    if not between.any():
+        raise NotTestable("the played cycle has no frame between its key frames")
+    B = played[between]
+    projected = model.closest_allowable(B)[0]
+    extent = float(np.ptp(model.reduced_, axis=0).max())
+    return Deformity(float(model.bone_length_error(model.poses(model.key_frames())).mean()),
+                     float(model.bone_length_error(model.poses(B)).mean()),
+                     float(model.bone_length_error(model.poses(projected)).mean()),
+                     float(model.distance_to_model(B).mean() / extent),
+                     float(np.mean([len(p.eigenvalues) for p in model.patches_])), model.n_modes_)

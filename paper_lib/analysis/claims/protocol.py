@@ -13,6 +13,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from ...method.periods import EQUAL_PERIOD
+
 HOLDS, PARTLY, FAILS, NOT_TESTABLE, UNSTABLE = "holds", "partly", "does not hold", "not testable", "unstable"
 VERDICTS = (HOLDS, PARTLY, FAILS, UNSTABLE, NOT_TESTABLE)
 #: The motion kinds the paper gives a number of clusters for.
@@ -31,8 +33,9 @@ DOMINANT = 0.5
 STRIDE_FRACTION = 0.8
 #: Claim 3: "quickly" = the start-up reaches a stride cycle within this many transitions.
 QUICKLY = 3
-#: Claim 4: the model's period matches the data's within this fraction.
-PERIOD_TOLERANCE = 0.1
+#: Claim 4: the model's period matches the data's within this fraction (the model's own
+#: period warning uses the same number).
+PERIOD_TOLERANCE = EQUAL_PERIOD
 #: Claim 5a: more uneven key-frame spacing with k: Spearman rho > 0 with one-sided p below this.
 SPACING_P = 0.05
 #: Claim 5a: fewest k above the reference k for a rank correlation.

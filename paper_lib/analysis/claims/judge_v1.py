@@ -1,5 +1,5 @@
-"""One verdict per claim: the protocol's thresholds (:mod:`.protocol`) applied to the
-measures (:mod:`.measures`). Each function returns a :class:`Claim`: what was measured, the
+"""One verdict per claim of protocol v1 (:data:`~.protocol.PROTOCOL_V1`): its thresholds
+applied to the measures (:mod:`.measures`); :mod:`.judge_v2` has the amended ones. Each function returns a :class:`Claim`: what was measured, the
 paper's number, ours, a verdict ("holds", "partly", "does not hold", "not testable") and the
 key figures. A measure that cannot be taken on these data makes the claim "not testable"
 with the reason (:func:`guarded`); any other error propagates.
@@ -17,7 +17,7 @@ from ... import paper
 from . import measures as m
 from .protocol import (CYCLE_SHARE, DOMINANT, ELBOW_RATIO, FAILS, HOLDS, K_TOLERANCE, MULTIPLE_TOLERANCE,
                        NOT_TESTABLE, PARTLY, PERIOD_TOLERANCE, QUICKLY, REDUCTION, SPACING_MIN_K, SPACING_P,
-                       statement)
+                       SWEEP_K_MAX, statement)
 
 
 @dataclass(frozen=True)
@@ -77,7 +77,7 @@ def _r(x, nd=3):
 def natural_k_of(model, kind: str) -> Claim:
     """Claim 1a on one model."""
     target = paper.CLUSTERS[kind]
-    curve = model.cost_curve_
+    curve = m.truncated(model.cost_curve_, SWEEP_K_MAX)  # v1's cost curve ended at k = 40
     ks, e = m.elbow_strength(curve)
     if not len(ks):
         raise m.NotTestable(f"the cost curve (k = 1..{curve.ks[-1]}) is too short for the elbow windows")
@@ -188,24 +188,30 @@ def uneven_spacing(model, sweep: m.KSweep, k: int) -> Claim:
                   "spacing CV": [_r(c, 2) for c in sweep.spacing_cv[sel]]})
 
 
-@claim("5b")
-def period_multiples(model, sweep: m.KSweep, k: int) -> Claim:
-    """Claim 5b above 2k."""
-    m.require_period(model)
+def multiples_above(sweep: m.KSweep, k: int, end_note: str = "", extra: dict | None = None) -> Claim:
+    """Claim 5b's measure and verdict above twice k (both versions; ``end_note`` follows the
+    sweep's end in the reason it is not testable, ``extra`` adds figures)."""
     factor = paper.MULTIPLE_PERIOD_FACTOR
     sel = (sweep.ks > factor * k) & (sweep.ks <= (factor + 1) * k)
     if not sel.any():
-        raise m.NotTestable(f"needs k in ({factor * k}, {(factor + 1) * k}]; the sweep ends at k = {sweep.ks[-1]}")
+        raise m.NotTestable(f"needs k in ({factor * k}, {(factor + 1) * k}]; the sweep ends at k = {sweep.ks[-1]}"
+                            f"{end_note}")
     r = sweep.period_ratio[sel]
     n = np.round(r)
     multiple = np.isfinite(r) & (n >= 2) & (np.abs(r / np.maximum(n, 1) - 1) <= MULTIPLE_TOLERANCE)
-    verdict = HOLDS if multiple.any() else FAILS
     finite = r[np.isfinite(r)]
     return Claim("5b", statement("5b"), "multiples of the period above 2x",
                  f"period ratio {finite.min() if len(finite) else float('nan'):.2f}-"
                  f"{finite.max() if len(finite) else float('nan'):.2f} over k = {sweep.ks[sel][0]}..{sweep.ks[sel][-1]}; "
-                 f"{int(multiple.sum())} multiple(s)", verdict,
-                 {"k": sweep.ks[sel].tolist(), "period ratio": [_r(x, 2) for x in r]})
+                 f"{int(multiple.sum())} multiple(s)", HOLDS if multiple.any() else FAILS,
+                 {"k": sweep.ks[sel].tolist(), "period ratio": [_r(x, 2) for x in r], **(extra or {})})
+
+
+@claim("5b")
+def period_multiples(model, sweep: m.KSweep, k: int) -> Claim:
+    """Claim 5b above 2k."""
+    m.require_period(model)
+    return multiples_above(sweep, k)
 
 
 # --- claim 6 ------------------------------------------------------------------------------------

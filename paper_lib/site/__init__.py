@@ -1,0 +1,121 @@
+"""The replication as a static website (``make site``, ``python -m paper_lib site``).
+
+Sphinx with MyST-NB reads the committed notebooks **without executing them** (their outputs
+are the results), the README as the landing page (its result tables are notebook 08's
+outputs, copied by ``make figures``), the data registry's README, CITATION.cff, the API from
+the docstrings (autodoc, numpydoc) and the command line from its parser (sphinx-argparse).
+The only thing computed at build time is the 3D: the walk's model (CMU 16_32, the defaults)
+is fitted once and its trajectory, patches and a played cycle are exported as standalone
+vtk.js pages (:func:`paper_lib.present.render.export_scene`) that need no network and no
+kernel.
+
+The pages' sources are in ``paper_lib/site/source/``; the build stages them with copies of
+the repository's files in a temporary folder and writes the site to a temporary folder
+beside the target, which replaces the old site only when the build has succeeded.
+"""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from pathlib import Path
+
+from ..errors import PaperLibError
+
+ROOT = Path(__file__).resolve().parents[2]
+SOURCE = Path(__file__).resolve().parent / "source"
+DEFAULT_OUT = ROOT / "build" / "site"
+#: What the site reads from the repository, as it is committed.
+COPIED = ("README.md", "CONTRIBUTING.md", "CITATION.cff", "data/README.md", "figures", "notebooks")
+#: The 3D viewers (file name -> what it shows); ``viewers.md`` embeds them.
+VIEWERS = {
+    "trajectory_walk.html": "the walk's trajectory through modes 1-3 with the cycle's key frames (Figure 8)",
+    "patches_walk.html": "the walk's patches as ellipsoids of +-3 standard deviations in modes 1-3 (Figure 7)",
+    "cycle_walk.html": "one pass of the walk's cycle played back, a pose every 0.1 s",
+}
+VIEWER_POSE_SECONDS = 0.1
+
+
+def write_viewers(folder: Path) -> list[Path]:
+    """Fit the walk (:func:`paper_lib.analysis.study.model`, the defaults) and export
+    :data:`VIEWERS` into ``folder``."""
+    from ..analysis import study
+    from ..present import render
+
+    model = study.model("walk")
+    folder.mkdir(parents=True, exist_ok=True)
+    every = max(1, int(round(VIEWER_POSE_SECONDS / model.frame_time_)))
+    scenes = {
+        "trajectory_walk.html": lambda: render.trajectory_scene(model.reduced_[:, :3], model.key_frames()[:, :3]),
+        "patches_walk.html": lambda: render.patches_scene(model.reduced_, model.patches_),
+        "cycle_walk.html": lambda: render.strip_scene(model.poses(model.synthesize())[::every], model.body_),
+    }
+    return [render.export_scene(scenes[name](), folder / name) for name in VIEWERS]
+
+
+def bibtex(cff: dict) -> str:
+    """BibTeX entries for this replication and the paper it replicates, from CITATION.cff."""
+    authors = " and ".join(a.get("name") or f"{a['family-names']}, {a['given-names']}" for a in cff["authors"])
+    entries = [f"@software{{paper_lib,\n  title = {{{cff['title']}}},\n  author = {{{authors}}},\n"
+               f"  version = {{{cff['version']}}},\n  year = {{{str(cff['date-released'])[:4]}}},\n"
+               f"  license = {{{cff['license']}}}\n}}"]
+    for ref in cff.get("references", []):
+        names = " and ".join(f"{a['family-names']}, {a['given-names']}" for a in ref["authors"])
+        entries.append(f"@inproceedings{{bowden2000,\n  title = {{{ref['title']}}},\n  author = {{{names}}},\n"
+                       f"  booktitle = {{{ref['collection-title']}}},\n  year = {{{ref['year']}}}\n}}")
+    return "\n\n".join(entries)
+
+
+def _stage(stage: Path, viewers: bool):
+    import yaml
+
+    shutil.copytree(SOURCE, stage, dirs_exist_ok=True)
+    for name in COPIED:
+        src = ROOT / name
+        if not src.exists():
+            raise PaperLibError(f"{src}: the site reads this file, and it is missing")
+        (stage / name).parent.mkdir(parents=True, exist_ok=True)
+        if src.is_dir():
+            shutil.copytree(src, stage / name, ignore=shutil.ignore_patterns(".*", "*.cfg"))
+        else:
+            shutil.copy2(src, stage / name)
+    try:
+        cff = yaml.safe_load((ROOT / "CITATION.cff").read_text())
+    except yaml.YAMLError as exc:
+        raise PaperLibError(f"CITATION.cff: not valid YAML: {exc}") from None
+    (stage / "_generated").mkdir()
+    (stage / "_generated" / "citation.bib").write_text(bibtex(cff) + "\n")
+    (stage / "_extra").mkdir()
+    if not viewers:
+        (stage / "_generated" / "viewers.html").write_text(
+            "<p>This build left the 3D viewers out (<code>python -m paper_lib site --no-viewers</code>).</p>")
+    else:
+        write_viewers(stage / "_extra" / "viewers")
+        (stage / "_generated" / "viewers.html").write_text("\n".join(
+            f'<figure class="paper-lib-viewer"><iframe src="viewers/{name}" title="{what}" width="100%" height="520" '
+            f'style="border: 1px solid #ccc"></iframe><figcaption>{what.capitalize()} '
+            f'(<a href="viewers/{name}">open on its own</a>)</figcaption></figure>' for name, what in VIEWERS.items()))
+
+
+def build(out: Path = DEFAULT_OUT, *, viewers: bool = True, quiet: bool = True) -> Path:
+    """Build the site into ``out`` (replaced only on success); return its ``index.html``.
+
+    ``viewers=False`` leaves the 3D out (the pages that embed them say so): a build in seconds
+    for checking the text. Sphinx's warnings are errors: a broken cross-reference, a missing
+    image or a docstring Sphinx cannot read fails the build and names the file.
+    """
+    from sphinx.cmd.build import build_main
+
+    out = Path(out).resolve()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix=".site-src-", dir=out.parent) as src, \
+            tempfile.TemporaryDirectory(prefix=f".{out.name}-", dir=out.parent) as tmp:
+        stage, html = Path(src) / "source", Path(tmp) / "html"
+        _stage(stage, viewers)
+        args = ["-b", "html", "-W", "--keep-going", "-d", str(Path(src) / "doctrees"), str(stage), str(html)]
+        if build_main(args + (["-q"] if quiet else [])) != 0:
+            raise PaperLibError("the site did not build: Sphinx's messages above name each file and line")
+        if out.exists():
+            shutil.rmtree(out)
+        html.rename(out)
+    return out / "index.html"

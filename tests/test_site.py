@@ -1,0 +1,99 @@
+"""``make site``: the website built from the committed notebooks, the README, the docstrings and
+the parser, opened page by page in headless Chromium (tests/browser.py). The browser part is
+skipped, with the reason, where there is no Chromium or no Playwright; .ci/run installs Chromium."""
+import html
+import json
+import re
+import tomllib
+from pathlib import Path
+
+import pytest
+
+import browser
+from paper_lib import site
+from paper_lib.errors import PaperLibError
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def text(page: Path) -> str:
+    """A page's text, tags and syntax highlighting removed."""
+    return html.unescape(re.sub(r"<[^>]+>", "", page.read_text()))
+
+
+@pytest.fixture(scope="module")
+def built(tmp_path_factory):
+    out = tmp_path_factory.mktemp("site") / "site"
+    index = site.build(out)
+    return out, index
+
+
+def test_the_site_builds_from_the_committed_files_without_executing_them(built):
+    out, index = built
+    assert index == out / "index.html"
+    notebooks = sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb"))
+    assert sorted(p.stem for p in (out / "notebooks").glob("*.html")) == notebooks
+    # the committed outputs, as they are: a printed line of notebook 05
+    printed = [o["text"] for c in json.loads((ROOT / "notebooks" / "05_trajectory_3d.ipynb").read_text())["cells"]
+               if c["cell_type"] == "code" for o in c["outputs"] if o.get("name") == "stdout"]
+    line = "".join(printed[0]).splitlines()[0]
+    assert line and line in text(out / "notebooks" / "05_trajectory_3d.html")
+    assert "[Re]" in text(index)                                     # the README's blocks, notebook 08's outputs
+    api = text(out / "_api" / "paper_lib.method.model.html")
+    assert "MotionModel" in api and "variance_kept" in api          # from the docstrings
+    cli = text(out / "cli.html")
+    assert "--no-viewers" in cli and "synthesize" in cli             # from the parser
+    cite = text(out / "cite.html")
+    assert "@software{paper_lib" in cite and "Bowden, Richard" in cite  # from CITATION.cff
+    assert sorted(p.name for p in (out / "viewers").glob("*.html")) == sorted(site.VIEWERS)
+
+
+def test_no_page_links_to_a_missing_file_or_anchor(built):
+    out, _ = built
+    assert browser.broken_links(out) == []
+
+
+def test_broken_links_are_found(tmp_path):
+    (tmp_path / "a.html").write_text('<p id="here"></p><a href="b.html">b</a><a href="a.html#here">ok</a>'
+                                     '<a href="#nowhere">x</a><img src="missing.png">')
+    assert browser.broken_links(tmp_path) == ["a.html: b.html", "a.html: #nowhere", "a.html: missing.png"]
+
+
+def test_every_page_loads_in_chromium_with_nothing_broken_and_the_3d_drawn(built, tmp_path):
+    why = browser.missing()
+    if why:
+        pytest.skip(why)
+    out, _ = built
+    seen = browser.visit_site(out, tmp_path)
+    assert len(seen["pages"]) > 20
+    trouble = {name: got for name, got in seen["pages"].items() if any(got.values())}
+    assert trouble == {}
+    # a blank canvas has no variance; the exported scenes have tens of levels of it
+    assert set(seen["viewers"]) == {f"viewers/{v}" for v in site.VIEWERS}
+    assert min(seen["viewers"].values()) > 5.0, seen["viewers"]
+    assert all(p.stat().st_size > 20_000 for p in seen["screenshots"].values())
+
+
+def test_a_blank_canvas_has_no_variance():
+    import numpy as np
+    import imageio.v3 as iio
+
+    assert browser._pixels(iio.imwrite("<bytes>", np.full((8, 8, 3), 255, np.uint8), extension=".png")).std() == 0
+
+
+def test_a_missing_source_file_is_named(tmp_path, monkeypatch):
+    monkeypatch.setattr(site, "COPIED", site.COPIED + ("no_such_file.md",))
+    with pytest.raises(PaperLibError, match="no_such_file.md: the site reads this file"):
+        site.build(tmp_path / "site", viewers=False)
+    assert not (tmp_path / "site").exists()
+
+
+def test_binder_files_agree_with_the_environment_and_ci():
+    apt = (ROOT / "apt.txt").read_text().split()
+    ci = (ROOT / ".ci" / "run").read_text()
+    assert apt and all(pkg in ci for pkg in apt)            # the EGL libraries CI installs
+    post = (ROOT / "postBuild").read_text()
+    assert re.search(r"pip install .*--no-deps -e \.", post)  # the editable install, packages from environment.yml
+    env_pins = set(re.findall(r"^\s+- ([A-Za-z0-9_.-]+==[^\s#]+)", (ROOT / "environment.yml").read_text(), re.M))
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    assert env_pins == set(project["dependencies"] + project["optional-dependencies"]["dev"])
