@@ -112,7 +112,8 @@ def build(out: Path = DEFAULT_OUT, *, viewers: bool = True, quiet: bool = True) 
             tempfile.TemporaryDirectory(prefix=f".{out.name}-", dir=out.parent) as tmp:
         stage, html = Path(src) / "source", Path(tmp) / "html"
         _stage(stage, viewers)
-        args = ["-b", "html", "-W", "--keep-going", "-d", str(Path(src) / "doctrees"), str(stage), str(html)]
+        args = ["-b", "html", "-W", "--keep-going", "-j", "auto", "-d", str(Path(src) / "doctrees"),
+                str(stage), str(html)]
         if build_main(args + (["-q"] if quiet else [])) != 0:
             raise PaperLibError("the site did not build: Sphinx's messages above name each file and line")
         if out.exists():
