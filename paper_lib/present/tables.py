@@ -89,25 +89,31 @@ def _cross_cell(cross, claim, k_name) -> str:
     return f"{names[k_name]}: {got[0]} ({got[2].ours})" if got else f"{names[k_name]}: -"
 
 
+def _per_k(matrix, version: str, cross_cell, tally_cell) -> list:
+    """Per rule of a version, its cells at the headline k and then the other: "judged once" for
+    a claim judged at its headline only, ``cross_cell(cross, claim, k_name)`` for a claim that
+    compares sets, ``tally_cell(claim, k_name)`` otherwise."""
+    cross = matrix.cross_set(version)
+    rows = []
+    for r in VERSIONS[version]:
+        cells = []
+        for n in [r.headline] + [n for n in ("paper_k", "natural_k") if n != r.headline]:
+            if r.once and n != r.headline:
+                cells.append("judged once")
+            elif r.claim in cross:
+                cells.append(cross_cell(cross, r.claim, n))
+            else:
+                cells.append(tally_cell(r.claim, n))
+        rows.append((r, cells))
+    return rows
+
+
 def tally_table(matrix, version: str) -> str:
     """Per claim of one version: "holds on N of M" at each k (M: the version's sets where it is
     testable), with the partly / does not hold / unstable counts, the headline k first (the
     claims judged once at it only); the claims that compare sets with their verdict."""
-    rules = VERSIONS[version]
-    cross = matrix.cross_set(version)
-    rows = []
-    for r in rules:
-        order = [r.headline] + [n for n in ("paper_k", "natural_k") if n != r.headline]
-        cells = []
-        for n in order:
-            if r.once and n != r.headline:
-                cells.append("judged once")
-            elif r.claim in cross:
-                cells.append(_cross_cell(cross, r.claim, n))
-            else:
-                cells.append(_tally_cell(matrix, r.claim, n, version))
-        rows.append([r.claim, r.paper, *cells])
-    return table(rows, ("claim", "the paper says", "headline", "the other k"))
+    rows = _per_k(matrix, version, _cross_cell, lambda claim, n: _tally_cell(matrix, claim, n, version))
+    return table([[r.claim, r.paper, *cells] for r, cells in rows], ("claim", "the paper says", "headline", "the other k"))
 
 
 def tallies_side_by_side(matrix) -> str:
@@ -149,22 +155,18 @@ def rescience_table(matrix, version: str = CURRENT) -> str:
     """Per claim of one version, ReScience's label at the headline k and at the other
     (:func:`rescience_label` over the version's models; a claim that compares models takes its
     one verdict's label), with the counts it rests on."""
-    cross = matrix.cross_set(version)
-    rows = []
-    for r in VERSIONS[version]:
-        cells = []
-        for n in [r.headline] + [n for n in ("paper_k", "natural_k") if n != r.headline]:
-            if r.once and n != r.headline:
-                cells.append("judged once")
-            elif r.claim in cross:
-                got = cross[r.claim].get(n)
-                cells.append(f"{RESCIENCE[got[0]]} ({got[0]})" if got else "-")
-            else:
-                t = matrix.tally(r.claim, n, version)
-                cells.append(f"{rescience_label(t)} ({t['holds']} of {t['tested']})" if t["tested"]
-                             else rescience_label(t))
-        rows.append([r.claim, r.paper, f"{'paper' if r.headline == 'paper_k' else 'natural'} k", *cells])
-    return table(rows, ("claim", "the paper says", "headline k", "at the headline k (holds on)", "at the other k"))
+
+    def cross_cell(cross, claim, n):
+        got = cross[claim].get(n)
+        return f"{RESCIENCE[got[0]]} ({got[0]})" if got else "-"
+
+    def tally_cell(claim, n):
+        t = matrix.tally(claim, n, version)
+        return f"{rescience_label(t)} ({t['holds']} of {t['tested']})" if t["tested"] else rescience_label(t)
+
+    rows = _per_k(matrix, version, cross_cell, tally_cell)
+    return table([[r.claim, r.paper, f"{'paper' if r.headline == 'paper_k' else 'natural'} k", *cells] for r, cells in rows],
+                 ("claim", "the paper says", "headline k", "at the headline k (holds on)", "at the other k"))
 
 
 def moved_table(matrix) -> str:
