@@ -21,36 +21,48 @@ import tempfile
 from pathlib import Path
 
 from ..errors import PaperLibError
+from ..present import render
 
 ROOT = Path(__file__).resolve().parents[2]
 SOURCE = Path(__file__).resolve().parent / "source"
 DEFAULT_OUT = ROOT / "build" / "site"
 #: What the site reads from the repository, as it is committed.
 COPIED = ("README.md", "CONTRIBUTING.md", "CITATION.cff", "data/README.md", "figures", "notebooks")
-#: The 3D viewers (file name -> what it shows); ``viewers.md`` embeds them.
-VIEWERS = {
-    "trajectory_walk.html": "the walk's trajectory through modes 1-3 with the cycle's key frames (Figure 8)",
-    "patches_walk.html": "the walk's patches as ellipsoids of +-3 standard deviations in modes 1-3 (Figure 7)",
-    "cycle_walk.html": "one pass of the walk's cycle played back, a pose every 0.1 s",
-}
 VIEWER_POSE_SECONDS = 0.1
+
+
+def _trajectory(model):
+    return render.trajectory_scene(model.reduced_[:, :3], model.key_frames()[:, :3])
+
+
+def _patches(model):
+    return render.patches_scene(model.reduced_, model.patches_)
+
+
+def _cycle(model):
+    every = max(1, int(round(VIEWER_POSE_SECONDS / model.frame_time_)))
+    return render.strip_scene(model.poses(model.synthesize())[::every], model.body_)
+
+
+#: The 3D viewers: file name -> (what it shows, its scene from the walk's model); ``viewers.md``
+#: embeds them.
+VIEWERS = {
+    "trajectory_walk.html": ("the walk's trajectory through modes 1-3 with the cycle's key frames (Figure 8)",
+                             _trajectory),
+    "patches_walk.html": ("the walk's patches as ellipsoids of +-3 standard deviations in modes 1-3 (Figure 7)",
+                          _patches),
+    "cycle_walk.html": ("one pass of the walk's cycle played back, a pose every 0.1 s", _cycle),
+}
 
 
 def write_viewers(folder: Path) -> list[Path]:
     """Fit the walk (:func:`paper_lib.analysis.study.model`, the defaults) and export
     :data:`VIEWERS` into ``folder``."""
     from ..analysis import study
-    from ..present import render
 
     model = study.model("walk")
     folder.mkdir(parents=True, exist_ok=True)
-    every = max(1, int(round(VIEWER_POSE_SECONDS / model.frame_time_)))
-    scenes = {
-        "trajectory_walk.html": lambda: render.trajectory_scene(model.reduced_[:, :3], model.key_frames()[:, :3]),
-        "patches_walk.html": lambda: render.patches_scene(model.reduced_, model.patches_),
-        "cycle_walk.html": lambda: render.strip_scene(model.poses(model.synthesize())[::every], model.body_),
-    }
-    return [render.export_scene(scenes[name](), folder / name) for name in VIEWERS]
+    return [render.export_scene(scene(model), folder / name) for name, (_, scene) in VIEWERS.items()]
 
 
 def bibtex(cff: dict) -> str:
@@ -94,7 +106,7 @@ def _stage(stage: Path, viewers: bool):
         (stage / "_generated" / "viewers.html").write_text("\n".join(
             f'<figure class="paper-lib-viewer"><iframe src="viewers/{name}" title="{what}" width="100%" height="520" '
             f'style="border: 1px solid #ccc"></iframe><figcaption>{what.capitalize()} '
-            f'(<a href="viewers/{name}">open on its own</a>)</figcaption></figure>' for name, what in VIEWERS.items()))
+            f'(<a href="viewers/{name}">open on its own</a>)</figcaption></figure>' for name, (what, _) in VIEWERS.items()))
 
 
 def build(out: Path = DEFAULT_OUT, *, viewers: bool = True, quiet: bool = True) -> Path:
