@@ -74,19 +74,20 @@ def verdict_table(matrix, version: str, sets=None, k_names=("paper_k", "natural_
     return table(rows, (f"{version}: model (paper's k / natural k)",) + tuple(claim_ids))
 
 
+K_LABELS = {"paper_k": "paper's k", "natural_k": "natural k"}
+
+
 def _tally_cell(matrix, claim, k_name, version) -> str:
-    names = {"paper_k": "paper's k", "natural_k": "natural k"}
     t = matrix.tally(claim, k_name, version)
     if not t["tested"]:
-        return f"{names[k_name]}: not testable on any model"
-    return (f"{names[k_name]}: holds on {t['holds']} of {t['tested']} (partly {t['partly']}, not {t['does not hold']}, "
+        return f"{K_LABELS[k_name]}: not testable on any model"
+    return (f"{K_LABELS[k_name]}: holds on {t['holds']} of {t['tested']} (partly {t['partly']}, not {t['does not hold']}, "
             f"unstable {t['unstable']})")
 
 
 def _cross_cell(cross, claim, k_name) -> str:
-    names = {"paper_k": "paper's k", "natural_k": "natural k"}
     got = cross[claim].get(k_name)
-    return f"{names[k_name]}: {got[0]} ({got[2].ours})" if got else f"{names[k_name]}: -"
+    return f"{K_LABELS[k_name]}: {got[0]} ({got[2].ours})" if got else f"{K_LABELS[k_name]}: -"
 
 
 def _per_k(matrix, version: str, cross_cell, tally_cell) -> list:
