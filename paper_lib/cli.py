@@ -154,7 +154,7 @@ def _synthesize(args):
 
 def _figures(args):
     """Execute every notebook in place, each writing its figures; ``--jobs`` at a time."""
-    from .method.clustering import available_cores
+    from ._parallel import available_cores
     from .runner import NOTEBOOK_DIR, missing_requirements, run_notebooks
 
     paths = sorted(NOTEBOOK_DIR.glob("*.ipynb")) if not args.notebooks else [Path(p) for p in args.notebooks]

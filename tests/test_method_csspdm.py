@@ -43,14 +43,40 @@ def test_bad_parameters_raise_clear_errors(make, message):
         make(loop()[:, :2])
 
 
-@pytest.mark.parametrize("t", [1, 2, 4, 7, 8, 9, 16, 23, 130])
-def test_squared_distances_have_the_bits_of_numpys_sum(t):
-    # the fuzzy k-means must give the same clusters, bit for bit, as when it summed with numpy
-    from paper_lib.method.csspdm import squared_distances
+def plain_fuzzy_c_means(B, C, m, iterations):
+    """The textbook update, one line each (Bezdek 1981): the centres before the first iteration
+    and after each, and the last memberships."""
+    path = [C]
+    for _ in range(iterations):
+        d = np.maximum(((B[:, None, :] - C[None]) ** 2).sum(axis=2), 1e-300) ** (-1 / (m - 1))
+        U = d / d.sum(axis=1, keepdims=True)
+        C = (U ** m).T @ B / (U ** m).sum(axis=0)[:, None]
+        path.append(C)
+    return path, U
 
-    rng = np.random.default_rng(t)
-    B, C = rng.normal(size=(50, t)) * rng.uniform(0.1, 10, t), rng.normal(size=(7, t))
-    np.testing.assert_array_equal(squared_distances(B, C), ((B[:, None, :] - C[None]) ** 2).sum(axis=2))
+
+@pytest.mark.parametrize("m", [2.0, 1.5, 3.0])
+def test_fuzzy_c_means_is_the_textbook_update_and_stops_by_its_rule(m):
+    B = loop(seed=4)[:, :4] * [10, 5, 1, 0.5]
+    start = B[::50][:8] + 0.01
+    centres, U, it = fuzzy_c_means(B, start, m, max_iter=40, tol=0)
+    assert it == 40  # tol 0: the cap
+    path, ref_U = plain_fuzzy_c_means(B, start, m, 40)
+    np.testing.assert_allclose(centres, path[-1], rtol=0, atol=1e-10)
+    np.testing.assert_allclose(U, ref_U, rtol=0, atol=1e-10)
+    np.testing.assert_allclose(U.sum(axis=1), 1.0, rtol=0, atol=1e-12)
+    # stopping: the first iteration in which no coordinate of a centre moves by tol
+    _, _, first = fuzzy_c_means(B, start, m, max_iter=1000, tol=1e-3)
+    path, _ = plain_fuzzy_c_means(B, start, m, first)
+    moved = [np.abs(b - a).max() for a, b in zip(path, path[1:])]
+    assert first < 1000 and moved[-1] < 1e-3 and min(moved[:-1]) >= 1e-3
+
+
+def test_a_frame_on_a_centre_gets_full_membership():
+    B = loop(seed=4)[:, :3]
+    _, U, _ = fuzzy_c_means(B, B[[0, 100, 200]], max_iter=1)
+    np.testing.assert_allclose(U[[0, 100, 200]], np.eye(3), rtol=0, atol=1e-12)
+    assert np.isfinite(U).all()
 
 
 def test_a_shape_inside_two_patches_goes_to_the_lower_one_whatever_the_rounding():

@@ -11,11 +11,11 @@ from synthetic import loop
 
 def test_a_stored_cost_curve_is_the_computed_one_and_lives_under_this_code_and_platform(tmp_path, monkeypatch):
     B = LinearPDM(0.9).fit(loop(seed=4)).project(loop(seed=4))
-    computed = cost_curve(B, k_max=6, n_jobs=1)  # the test's own environment stores nothing (conftest)
+    computed = cost_curve(B, k_max=6)  # the test's own environment stores nothing (conftest)
     stale = tmp_path / "0123456789abcdef"
     stale.mkdir()  # another code version's folder
     monkeypatch.setenv(_memo.CACHE_ENV, str(tmp_path))
-    first, again = cost_curve(B, k_max=6, n_jobs=1), cost_curve(B, k_max=6, n_jobs=1)
+    first, again = cost_curve(B, k_max=6), cost_curve(B, k_max=6)
     for curve in (first, again):
         np.testing.assert_array_equal(curve.costs, computed.costs)
         assert all(np.array_equal(a, b) for a, b in zip(curve.centres, computed.centres))

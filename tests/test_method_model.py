@@ -23,11 +23,11 @@ def test_package_exports_the_model():
     assert pl.MotionModel is MotionModel and "MotionModel" in pl.__all__
 
 
-def test_fit_is_bit_identical_for_any_number_of_workers(run, run_model):
-    one = pl.MotionModel(n_jobs=1).fit(run)
-    np.testing.assert_array_equal(one.cost_curve_.costs, run_model.cost_curve_.costs)
-    np.testing.assert_array_equal(one.labels_, run_model.labels_)
-    np.testing.assert_array_equal(one.csspdm_.means_, run_model.csspdm_.means_)
+def test_fit_is_bit_identical_run_to_run(run, run_model):
+    again = pl.MotionModel().fit(run)
+    np.testing.assert_array_equal(again.cost_curve_.costs, run_model.cost_curve_.costs)
+    np.testing.assert_array_equal(again.labels_, run_model.labels_)
+    np.testing.assert_array_equal(again.csspdm_.means_, run_model.csspdm_.means_)
 
 
 def test_with_clusters_refits_steps_5_to_7_and_leaves_the_model_alone(run_model):

@@ -15,7 +15,11 @@ Conventions, exactly as a BVH file declares them:
 
 No maintained PyPI package does vectorised BVH forward kinematics with line-numbered
 errors (``bvh`` only parses; ``pymo`` is unmaintained and loops over frames in pandas), so
-this module is a small one built on :class:`scipy.spatial.transform.Rotation`.
+this module is a small one. Its rotation matrices are products of the three elementary
+rotations (:func:`euler_matrices`, a few lines, tested against
+:class:`scipy.spatial.transform.Rotation`), because importing scipy's rotations (scipy.spatial
+and scipy.sparse with it) takes half a second, longer than reading and fitting a walk;
+resampling, which needs slerp, imports them when it is asked for.
 """
 
 from __future__ import annotations
@@ -24,7 +28,6 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
-from scipy.spatial.transform import Rotation, Slerp
 
 from ..errors import (
     EmptyFileError,
@@ -147,6 +150,8 @@ class Motion:
         new_t = np.arange(0.0, old_t[-1] + 1e-9, 1.0 / fps)
         if len(new_t) < 2:
             raise ParameterError(f"fps={fps} leaves fewer than 2 frames of {self.source}")
+        from scipy.spatial.transform import Rotation, Slerp
+
         new = np.empty((len(new_t), self.values.shape[1]))
         col = 0
         for chans in self.skeleton.channels:
@@ -161,6 +166,25 @@ class Motion:
                 r = Rotation.from_euler(seq, self.values[:, rot], degrees=True)
                 new[:, rot] = Slerp(old_t, r)(new_t).as_euler(seq, degrees=True)
         return replace(self, values=new, frame_time=1.0 / fps)
+
+
+def euler_matrices(seq: str, degrees) -> np.ndarray:
+    """Rotation matrices (n, 3, 3) of intrinsic rotations about the axes ``seq`` in turn
+    ("ZXY": ``Rz @ Rx @ Ry``), one row of angles in degrees (n, len(seq)) per matrix: scipy's
+    ``Rotation.from_euler(seq, degrees, degrees=True).as_matrix()`` for an upper-case ``seq``,
+    to rounding."""
+    a = np.radians(np.asarray(degrees, dtype=float))
+    cos, sin = np.cos(a), np.sin(a)
+    out = None
+    for i, axis in enumerate(seq):
+        c, s = cos[:, i], sin[:, i]
+        one, zero = np.ones_like(c), np.zeros_like(c)
+        rows = {"X": ((one, zero, zero), (zero, c, -s), (zero, s, c)),
+                "Y": ((c, zero, s), (zero, one, zero), (-s, zero, c)),
+                "Z": ((c, -s, zero), (s, c, zero), (zero, zero, one))}[axis]
+        r = np.stack([np.stack(row, axis=-1) for row in rows], axis=-2)
+        out = r if out is None else out @ r
+    return out
 
 
 def forward_kinematics(skeleton: Skeleton, values: np.ndarray) -> np.ndarray:
@@ -180,7 +204,7 @@ def forward_kinematics(skeleton: Skeleton, values: np.ndarray) -> np.ndarray:
                 local_t[:, "XYZ".index(c[0])] += v[:, i]
         if rot_cols:
             seq = "".join(chans[i][0] for i in rot_cols)
-            local_r = Rotation.from_euler(seq, v[:, rot_cols], degrees=True).as_matrix()
+            local_r = euler_matrices(seq, v[:, rot_cols])
         else:
             local_r = np.broadcast_to(np.eye(3), (n_frames, 3, 3))
         p = skeleton.parents[j]

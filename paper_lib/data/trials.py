@@ -23,8 +23,6 @@ import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
-import pooch
-
 from .._atomic import atomic_path
 from .bvh import Motion, read_bvh
 from ..errors import ChecksumError, DataUnavailableError, UnknownTrialError
@@ -125,6 +123,8 @@ def fetch_trial(trial_id: str, *, progressbar: bool = False) -> Path:
             with atomic_path(target) as tmp:
                 shutil.copyfile(source, tmp)
             return target
+
+    import pooch  # only to download
 
     cache.mkdir(parents=True, exist_ok=True)
     try:

@@ -20,15 +20,12 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from joblib import Parallel, cpu_count, delayed
-from sklearn.cluster import KMeans
-from threadpoolctl import threadpool_limits
 from tqdm import tqdm
 
-from .._ties import first_min
 from ..errors import ParameterError
 from .._validation import as_data_matrix, check_range
 from ._memo import shared
+from .kmeans import kmeans
 
 RULES = ("gain", "kneedle")
 
@@ -71,76 +68,26 @@ def natural_k(ks, costs, rule: str = "gain", tol: float = 0.01) -> int:
     return int(ks[np.argmax((1 - x) - y)])
 
 
-def kmeans(B, k: int, n_init: int = 10, random_state: int = 0) -> KMeans:
-    """scikit-learn k-means (k-means++ seeding, fixed seed), the best of ``n_init`` restarts.
-
-    The restarts are scikit-learn's own, run one at a time from one random stream (the same
-    fits, bit for bit, as ``KMeans(n_init=n_init)``); the best is the first whose cost is
-    within a relative 1e-9 of the lowest (:func:`~paper_lib._ties.first_min`), so that two
-    restarts that reach equal costs cannot swap on a CPU that rounds differently (scikit-learn
-    takes any strictly lower cost of another partition). Call it under
-    ``threadpool_limits(1)`` for results that do not depend on thread timing;
-    :func:`cost_curve` and :class:`~paper_lib.method.csspdm.CSSPDM` do."""
-    stream = np.random.RandomState(random_state)
-    fits = [KMeans(n_clusters=k, n_init=1, random_state=stream).fit(B) for _ in range(n_init)]
-    return fits[int(first_min([f.inertia_ for f in fits]))]
-
-
 @shared
 def _fit(B, k: int, n_init: int, random_state: int) -> tuple[float, np.ndarray]:
     """One point of the cost curve: the best restart's cost and centres."""
     f = kmeans(B, k, n_init, random_state)
-    return float(f.inertia_), f.cluster_centers_
-
-
-def _fits(B, ks, n_init, random_state) -> list[tuple[float, np.ndarray]]:
-    with threadpool_limits(1):
-        return [_fit(B, int(k), n_init, random_state) for k in ks]
-
-
-def available_cores() -> int:
-    """CPUs this process may use: joblib's count, which honours the affinity mask, cgroup
-    quotas and ``LOKY_MAX_CPU_COUNT`` (set it to 1 to keep every sweep in-process)."""
-    return cpu_count()
-
-
-def _chunks(ks, n_chunks: int) -> list[np.ndarray]:
-    """ks dealt into chunks of about equal work (a fit's time grows with k): largest first,
-    in a snake order, so that the chunks that start first are the heaviest."""
-    order = np.sort(ks)[::-1]
-    dealt = [[] for _ in range(n_chunks)]
-    for i, k in enumerate(order):
-        lap, pos = divmod(i, n_chunks)
-        dealt[pos if lap % 2 == 0 else n_chunks - 1 - pos].append(k)
-    return [np.array(c) for c in dealt if c]
+    return f.inertia, f.centres
 
 
 def cost_curve(B, k_max: int = 40, n_init: int = 10, random_state: int = 0, rule: str = "gain",
-               tol: float = 0.01, progress: bool = False, n_jobs: int | None = None) -> CostCurve:
-    """k-means cost for k = 1..k_max on the reduced data B, with the natural k.
-
-    ``n_jobs`` worker processes share the k (None: one per available core, see
-    :func:`available_cores`; 1: in this process); the costs are the same, bit for bit,
-    whatever ``n_jobs`` is."""
+               tol: float = 0.01, progress: bool = False) -> CostCurve:
+    """k-means cost for k = 1..k_max on the reduced data B, with the natural k. Each k is
+    :func:`~paper_lib.method.kmeans.kmeans` (the best of ``n_init`` restarts, all at once),
+    in this process: the whole curve takes less time than starting a worker process."""
     B = as_data_matrix(B, name="B")
     check_range("k_max", k_max, 3, integer=True)
     check_range("n_init", n_init, 1, integer=True)
-    if n_jobs is not None:
-        check_range("n_jobs", n_jobs, 1, integer=True)
     if k_max > B.shape[0]:
         raise ParameterError(f"k_max={k_max} is larger than the number of frames ({B.shape[0]})")
     ks = np.arange(1, k_max + 1)
-    jobs = min(n_jobs or available_cores(), k_max)
-    # A few chunks per worker: few round trips, yet a worker slowed by another process
-    # leaves its later chunks to the others.
-    chunks = _chunks(ks, 1 if jobs == 1 else 4 * jobs)
-    tasks = (delayed(_fits)(B, c, n_init, random_state) for c in chunks)
-    results = Parallel(n_jobs=jobs, return_as="generator")(tasks)
-    fit = {}
-    with tqdm(total=k_max, desc="k-means cost curve", disable=not progress, leave=False) as bar:
-        for c, fits in zip(chunks, results):
-            fit.update(zip(c.tolist(), fits))
-            bar.update(len(c))
-    costs = np.array([fit[k][0] for k in ks.tolist()])
+    fits = [_fit(B, int(k), n_init, random_state) for k in tqdm(ks, desc="k-means cost curve", disable=not progress,
+                                                              leave=False)]
+    costs = np.array([cost for cost, _ in fits])
     return CostCurve(ks=ks, costs=costs, rule=rule, tol=tol, natural_k=natural_k(ks, costs, rule, tol),
-                     centres=tuple(fit[k][1] for k in ks.tolist()))
+                     centres=tuple(centres for _, centres in fits))

@@ -15,74 +15,70 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from threadpoolctl import threadpool_limits
 
 from .._ties import first_max, first_min
-from .clustering import kmeans
+from ._threads import one_thread
+from .kmeans import kmeans
 from ..errors import ParameterError
 from .._validation import as_data_matrix, check_range
 from ._memo import shared
 
 
-def _pairwise_sum(a, start: int = 0, n: int | None = None) -> np.ndarray:
-    """a[start:start + n].sum(axis=0) added in the order in which numpy's ``sum`` adds the
-    numbers of one contiguous row (pairwise, in blocks of 8: numpy's ``pairwise_sum``), so that
-    the result has the same bits as summing them laid out along the last axis, while each step
-    is one whole-array add."""
-    n = len(a) if n is None else n
-    if n < 8:
-        out = a[start].copy()
-        for i in range(start + 1, start + n):
-            out += a[i]
-        return out
-    if n <= 128:
-        r = [a[start + j].copy() for j in range(8)]
-        whole = n - n % 8
-        for i in range(start + 8, start + whole, 8):
-            for j in range(8):
-                r[j] += a[i + j]
-        out = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]))
-        for i in range(start + whole, start + n):
-            out += a[i]
-        return out
-    half = n // 2
-    half -= half % 8
-    return _pairwise_sum(a, start, half) + _pairwise_sum(a, start + half, n - half)
+#: Fuzzy k-means' stopping rule: it stops at the first iteration in which no centre moves by
+#: more than ``TOL`` in any coordinate of the reduced space (its units: the PDM's mode
+#: coefficients), and after ``MAX_ITER`` iterations in any case. On the walk most fits at
+#: k >= 5 reach the cap with centres still moving (see README, "Fuzzy k-means").
+MAX_ITER, TOL = 300, 1e-7
 
 
-def squared_distances(B, centres, work=None) -> np.ndarray:
-    """``|B_i - c_j|^2`` (n, k), bit for bit ``((B[:, None] - centres[None]) ** 2).sum(axis=2)``
-    (tested) but summed one coordinate at a time: several times faster for few coordinates.
-    ``work``: a (t, n, k) array to compute in (a loop's own, to save allocating one per call)."""
-    B, centres = np.asarray(B, dtype=float), np.asarray(centres, dtype=float)
-    work = np.empty((B.shape[1], len(B), len(centres))) if work is None else work
-    np.subtract(B.T[:, :, None], centres.T[:, None, :], out=work)
-    np.multiply(work, work, out=work)
-    return _pairwise_sum(work)
+def _power(x, p: float, out):
+    """x ** p into ``out``; the exponents of fuzziness 2 as numpy's own reciprocal and square,
+    several times faster than its power (which has no fast path for them)."""
+    if p == -1.0:
+        return np.reciprocal(x, out=out)
+    if p == 2.0:
+        return np.square(x, out=out)
+    return np.power(x, p, out=out)
 
 
 @shared
-def fuzzy_c_means(B, centres, m: float = 2.0, max_iter: int = 300, tol: float = 1e-7):
+def fuzzy_c_means(B, centres, m: float = 2.0, max_iter: int = MAX_ITER, tol: float = TOL):
     """Fuzzy c-means from initial centres. Returns (centres, memberships (n, k), iterations).
 
-    Memberships u_ik = 1 / sum_j (d_ik / d_ij)^(2/(m-1)); centres are the u^m-weighted means.
+    Each iteration takes the squared distances ``d_ik = |b_i - c_k|^2``, the memberships
+    ``u_ik = d_ik^(-1/(m-1)) / sum_j d_ij^(-1/(m-1))``, and the new centres, the u^m-weighted means
+    of the frames; the memberships returned are those the last centres were computed from.
+    Every frame and cluster at once, in a few passes over one (n, k) array: the distances are
+    one matrix product (``-2 b.c + |b|^2 + |c|^2``), each frame's sum over clusters a second, and
+    the weighted sums of the frames a third, with each frame's normalisation
+    ``(1 / sum_j d_ij^(-1/(m-1)))^m`` put on the frame rather than on its n x k weights. Stops by
+    the rule of :data:`TOL` and :data:`MAX_ITER`.
     """
-    centres = np.array(centres, dtype=float)
-    power = 2.0 / (m - 1.0)
-    Bc = np.ascontiguousarray(B, dtype=float)
-    work = np.empty((Bc.shape[1], len(Bc), len(centres)))
+    B = np.ascontiguousarray(B, dtype=float)
+    C = np.array(centres, dtype=float)
+    (n, t), k = B.shape, len(C)
+    # A frame (almost) on a centre takes (almost) all its membership; the distances are floored
+    # where d^(-m/(m-1)) would pass 1e300, so that no weight overflows.
+    lowest = 10.0 ** (-300.0 * (m - 1.0) / m)
+    frames = np.hstack([B, np.ones((n, 1)), np.einsum("ij,ij->i", B, B)[:, None]])  # (b, 1, |b|^2)
+    right = np.ones((t + 2, k))  # (-2 c, |c|^2, 1) per centre
+    weighted = np.hstack([B, np.ones((n, 1))])  # sum_i w_ik (b_i, 1): the means' numerators and denominators
+    D, W, ones = np.empty((n, k)), np.empty((n, k)), np.ones(k)
     for it in range(1, max_iter + 1):
-        d2 = squared_distances(Bc, centres, work)
-        d2 = np.maximum(d2, 1e-300)  # a frame on a centre gets (almost) full membership
-        inv = d2 ** (-power / 2)
-        U = inv / inv.sum(axis=1, keepdims=True)
-        W = U ** m
-        new = (W.T @ B) / W.sum(axis=0)[:, None]
-        shift = np.abs(new - centres).max()
-        centres = new
+        np.multiply(C.T, -2, out=right[:t])
+        right[t] = np.einsum("ij,ij->i", C, C)
+        np.matmul(frames, right, out=D)
+        np.maximum(D, lowest, out=D)
+        _power(D, -1.0 / (m - 1.0), out=D)  # d^(-1/(m-1))
+        row = 1.0 / (D @ ones)  # u_ik = D_ik row_i
+        _power(D, m, out=W)
+        sums = W.T @ (weighted * (row ** m)[:, None])  # sum_i u_ik^m (b_i, 1)
+        new = sums[:, :t] / sums[:, t:]
+        shift = np.abs(new - C).max()
+        C = new
         if shift < tol:
             break
-    return centres, U, it
+    return C, D * row[:, None], it
 
 
 @dataclass(frozen=True)
@@ -171,9 +167,9 @@ class CSSPDM:
         check_range("patch_variance_kept", self.patch_variance_kept, 0, 1, low_open=True)
         if self.n_clusters > B.shape[0]:
             raise ParameterError(f"n_clusters={self.n_clusters} is larger than the number of frames ({B.shape[0]})")
-        with threadpool_limits(1):  # deterministic whatever the load (see clustering)
+        with one_thread():
             if start is None:
-                start = kmeans(B, self.n_clusters, self.n_init, self.random_state).cluster_centers_
+                start = kmeans(B, self.n_clusters, self.n_init, self.random_state).centres
             elif np.shape(start) != (self.n_clusters, B.shape[1]):
                 raise ParameterError(f"start must be {self.n_clusters} centres of {B.shape[1]} values; got "
                                      f"shape {np.shape(start)}")

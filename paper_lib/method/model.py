@@ -15,7 +15,6 @@ the chain and its cycles, the key frames and their dwell times, the period error
 from __future__ import annotations
 
 import numpy as np
-from threadpoolctl import threadpool_limits
 
 from .. import paper
 from .._validation import check_range, param_names
@@ -70,10 +69,6 @@ class MotionModel:
         crosses itself, each cluster timed by the cluster it is entered from. ``chain_`` is
         the chain of this order; ``transitions_`` the first-order matrix p_ij either way
         (Figure 9).
-    n_jobs : int or None, default 1
-        Worker processes for the cost-curve sweep (None: one per available core). The
-        results are bit-identical for every value; starting workers costs more than one
-        sweep of a few thousand frames takes, so one fit runs in its own process.
     progress : bool, default False
         Show a progress bar for the cost-curve sweep.
 
@@ -95,7 +90,7 @@ class MotionModel:
 
     def __init__(self, alignment="root-horizontal", variance_kept=0.95, size="auto", n_clusters=None, k_max=40,
                  rule="gain", tol=0.01, fuzziness=2.0, bound=paper.BOUND, patch_variance_kept=1.0, n_init=10,
-                 random_state=0, fps=None, order=1, n_jobs=1, progress=False):
+                 random_state=0, fps=None, order=1, progress=False):
         self.alignment = alignment
         self.variance_kept = variance_kept
         self.size = size
@@ -110,7 +105,6 @@ class MotionModel:
         self.random_state = random_state
         self.fps = fps
         self.order = order
-        self.n_jobs = n_jobs
         self.progress = progress
 
     def get_params(self) -> dict:

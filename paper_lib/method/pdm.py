@@ -9,10 +9,20 @@ sections 3.1-3.2). The closest allowable shape to x' clips b = P^T (x' - mean) t
 from __future__ import annotations
 
 import numpy as np
-from sklearn.decomposition import PCA
 
 from ..errors import ParameterError
 from .._validation import as_data_matrix, check_range
+
+
+def pca(X):
+    """(mean, unit eigenvectors of the covariance as rows, their eigenvalues), largest first:
+    scikit-learn's ``PCA(svd_solver="full")`` step by step (LAPACK's SVD of the centred data,
+    each eigenvector's largest entry made positive, eigenvalues s^2 / (n - 1)), without the
+    second or so of importing scikit-learn and scipy.linalg (tested against it)."""
+    mean = X.mean(axis=0)
+    _, s, Vt = np.linalg.svd(X - mean, full_matrices=False)
+    Vt *= np.sign(Vt[np.arange(len(Vt)), np.argmax(np.abs(Vt), axis=1)])[:, None]
+    return mean, Vt, s ** 2 / (len(X) - 1)
 
 
 class LinearPDM:
@@ -44,12 +54,10 @@ class LinearPDM:
         X = as_data_matrix(X, min_rows=2)
         if np.ptp(X, axis=0).max() == 0:
             raise ParameterError("X has no variance: every frame is the same shape")
-        pca = PCA(svd_solver="full").fit(X)
-        self.spectrum_ = pca.explained_variance_
+        self.mean_, components, self.spectrum_ = pca(X)
         ratio = np.cumsum(self.spectrum_) / self.spectrum_.sum()
         self.n_modes_ = int(np.searchsorted(ratio, self.variance_kept - 1e-12) + 1)
-        self.mean_ = pca.mean_
-        self.modes_ = pca.components_[: self.n_modes_]
+        self.modes_ = components[: self.n_modes_]
         self.eigenvalues_ = self.spectrum_[: self.n_modes_]
         self.explained_variance_ratio_ = ratio[self.n_modes_ - 1]
         return self

@@ -12,7 +12,6 @@ frame to the nearest patch.
 from __future__ import annotations
 
 import numpy as np
-from scipy.interpolate import CubicSpline
 
 from ..errors import ParameterError
 from .._validation import as_data_matrix
@@ -37,6 +36,8 @@ def through_keys(keys, durations, times, closed: bool = True, curve: str = "line
     t = np.asarray(times, dtype=float)
     t = np.mod(t, knots[-1]) if closed else np.clip(t, 0, knots[-1])
     if curve == "cubic" and len(keys) >= 3:
+        from scipy.interpolate import CubicSpline  # 0.3-0.8 s to import: only for the curve that needs it
+
         return CubicSpline(knots, pts, bc_type="periodic" if closed else "not-a-knot")(t)
     return np.column_stack([np.interp(t, knots, pts[:, d]) for d in range(pts.shape[1])])
 

@@ -15,12 +15,12 @@ from __future__ import annotations
 from collections import OrderedDict
 
 import numpy as np
-from threadpoolctl import threadpool_limits
 
 from .. import paper
 from ..data.bvh import Motion
 from .._validation import param_names
 from ..errors import ParameterError
+from ._threads import one_thread
 from .clustering import cost_curve
 from .pdm import LinearPDM
 from .periods import data_period, gait_onset, min_period_frames
@@ -46,7 +46,7 @@ class ShapeSpace:
 
     Parameters are :class:`~paper_lib.method.model.MotionModel`'s for these steps (see there):
     ``alignment``, ``variance_kept``, ``size``, ``k_max``, ``rule``, ``tol``, ``bound``,
-    ``n_init``, ``random_state``, ``fps``, ``n_jobs``, ``progress``.
+    ``n_init``, ``random_state``, ``fps``, ``progress``.
 
     Attributes (after fit): ``motions_``, ``frame_time_``, ``velocity_``, ``training_``,
     ``pdm_``, ``reduced_`` (N, t), ``cost_curve_``, ``data_period_`` (None when the reduced
@@ -54,7 +54,7 @@ class ShapeSpace:
     """
 
     def __init__(self, alignment="root-horizontal", variance_kept=0.95, size="auto", k_max=40, rule="gain",
-                 tol=0.01, bound=paper.BOUND, n_init=10, random_state=0, fps=None, n_jobs=1, progress=False):
+                 tol=0.01, bound=paper.BOUND, n_init=10, random_state=0, fps=None, progress=False):
         self.alignment = alignment
         self.variance_kept = variance_kept
         self.size = size
@@ -65,7 +65,6 @@ class ShapeSpace:
         self.n_init = n_init
         self.random_state = random_state
         self.fps = fps
-        self.n_jobs = n_jobs
         self.progress = progress
 
     def get_params(self) -> dict:
@@ -81,9 +80,7 @@ class ShapeSpace:
         rates = {round(m.frame_time, 9) for m in motions}
         if len(rates) != 1:
             raise ParameterError(f"all motions must share one frame rate (pass fps=...); got frame times {sorted(rates)}")
-        # One thread for every linear-algebra step: small problems, and results that do not
-        # depend on how many threads were free (the sweep parallelises across k instead).
-        with threadpool_limits(1):
+        with one_thread():
             self.motions_ = tuple(motions)
             self.frame_time_ = motions[0].frame_time
             self.velocity_ = _mean_velocity(motions)
@@ -95,7 +92,7 @@ class ShapeSpace:
             scale = np.abs(self.reduced_).max() or 1.0
             k_max = min(self.k_max, len(np.unique(np.round(self.reduced_ / scale, 9), axis=0)))
             self.cost_curve_ = cost_curve(self.reduced_, k_max, self.n_init, self.random_state, self.rule,
-                                          self.tol, self.progress, self.n_jobs)
+                                          self.tol, self.progress)
             try:
                 self.data_period_ = data_period(self.training_.split(self.reduced_),
                                                 min_period=min_period_frames(self.frame_time_))

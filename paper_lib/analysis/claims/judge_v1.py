@@ -11,7 +11,6 @@ import functools
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy.stats import spearmanr
 
 from ... import paper
 from . import measures as m
@@ -179,6 +178,8 @@ def uneven_spacing(model, sweep: m.KSweep, k: int) -> Claim:
     if sel.sum() < SPACING_MIN_K:
         raise m.NotTestable(f"{sel.sum()} k above {k} with a cycle in the sweep (k <= {sweep.ks[-1]}); needs "
                             f"{SPACING_MIN_K}")
+    from scipy.stats import spearmanr  # scipy.stats takes most of a second to import
+
     res = spearmanr(sweep.ks[sel], sweep.spacing_cv[sel], alternative="greater")
     rho, p = float(res.statistic), float(res.pvalue)
     verdict = HOLDS if rho > 0 and p < SPACING_P else FAILS

@@ -155,16 +155,12 @@ def judge_seeds(sets, seeds=SEEDS, n_jobs=None, **params) -> list[list[Judgement
     (``MotionModel(**params)`` otherwise, its cost curve to k = 48): one list of judgements
     per set, in seed order. The fits run side by side in ``n_jobs`` processes (None: one per
     core)."""
-    from joblib import Parallel, delayed
-
-    from ...method.clustering import available_cores
+    from ..._parallel import run_tasks
 
     sets, seeds = list(sets), list(seeds)
     if not seeds:
         raise ParameterError("seeds must name at least one seed")
-    tasks = [(motions, kind, s) for motions, kind in sets for s in seeds]
-    jobs = min(n_jobs or available_cores(), len(tasks))
-    done = Parallel(n_jobs=jobs)(delayed(_fit_and_judge)(mo, kind, params, s) for mo, kind, s in tasks)
+    done = run_tasks(_fit_and_judge, [(motions, kind, params, s) for motions, kind in sets for s in seeds], n_jobs)
     return [done[i * len(seeds):(i + 1) * len(seeds)] for i in range(len(sets))]
 
 
