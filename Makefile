@@ -5,16 +5,19 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 NOTEBOOKS := $(sort $(wildcard notebooks/*.ipynb))
+# uv installs the same pinned wheels as pip, several times faster (setup only; not a dependency).
+UV_VERSION := 0.13.15
 JOBS ?= $(shell $(PYTHON) -c "import os; print(len(os.sched_getaffinity(0)))" 2>/dev/null || echo 2)
 
-.PHONY: setup figures test site bench clean-venv clean-cache
+.PHONY: setup figures test site bench clean-venv
 
 setup: $(STAMP)
 
 $(STAMP): pyproject.toml constraints.txt
-	@echo "setting up $(VENV) from the pins in pyproject.toml and constraints.txt (about a minute with a warm pip cache)"
+	@echo "setting up $(VENV) from the pins in pyproject.toml and constraints.txt (uv: about 20 s with a warm cache)"
 	$(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --disable-pip-version-check -c constraints.txt -e '.[dev]'
+	$(PY) -m pip install --quiet --disable-pip-version-check uv==$(UV_VERSION)
+	$(VENV)/bin/uv pip install --quiet --python $(PY) -c constraints.txt -e '.[dev]'
 	$(PY) -m ipykernel install --prefix $(VENV) --name python3 >/dev/null
 	touch $(STAMP)
 
@@ -22,9 +25,10 @@ $(STAMP): pyproject.toml constraints.txt
 figures: $(STAMP)
 	$(PY) -m paper_lib figures
 
-# Test files run side by side, one per core (pytest-xdist); each notebook is one test file.
+# Test files run side by side, one per core (pytest-xdist); each notebook is one test file. The
+# slowest tests are listed at the end (README, "Performance", says why any takes over 30 s).
 test: $(STAMP)
-	$(PY) -m pytest -n $(JOBS) --dist loadfile
+	$(PY) -m pytest -n $(JOBS) --dist loadfile --durations=15
 
 # The static website, from the committed notebooks without executing them: build/site/.
 site: $(STAMP)
@@ -32,12 +36,8 @@ site: $(STAMP)
 
 # The model's timings, then the command line's, old against new in one run.
 bench: $(STAMP)
-	$(PY) -m paper_lib.bench
+	$(PY) -m paper_lib.bench model
 	$(PY) -m paper_lib.bench commands
 
 clean-venv:
 	rm -rf $(VENV)
-
-# The fits make test and make figures keep between runs (paper_lib/method/_memo.py).
-clean-cache:
-	rm -rf data/cache/fits

@@ -1,14 +1,20 @@
-"""Independent tasks side by side, one worker process per core, where it pays.
+"""Independent tasks side by side, one per core, where it pays.
 
 What runs in parallel is whole fits that share nothing: the claims' k-means seeds and the
 verdict matrix's models x seeds (:func:`paper_lib.analysis.claims.judge_seeds`), and the
-notebooks of ``make figures``. A single fit never does: starting joblib's worker processes
-(loky) and importing the package in them takes longer than a fit of a walk (``make bench``
-measures both), so a fit runs in the process that asks for it, single-threaded
+notebooks of ``make figures``. A single fit never does: a fit of a walk takes about as long as
+starting one of joblib's worker processes (loky) and importing the package in it (``make
+bench`` measures both), so a fit runs in the process that asks for it, single-threaded
 (:mod:`paper_lib.method._threads`).
+
+:func:`run_tasks` computes in the calling process too, beside ``n_jobs - 1`` workers, each
+taking the next task as it finishes one: on two cores one worker is started instead of two,
+the caller starts at once, and uneven tasks (a long run model beside a short walk) even out.
 """
 
 from __future__ import annotations
+
+import threading
 
 
 def available_cores() -> int:
@@ -20,12 +26,40 @@ def available_cores() -> int:
 
 
 def run_tasks(function, tasks, n_jobs: int | None = None) -> list:
-    """``[function(*task) for task in tasks]``, in ``n_jobs`` worker processes (None: one per
-    available core; never more than there are tasks; 1: in this process), in task order."""
+    """``[function(*task) for task in tasks]`` on ``n_jobs`` cores (None: every available one;
+    never more than there are tasks; 1: in this process only), this process one of them; the
+    results in task order. ``function`` must be importable (a module's top-level function); an
+    exception in any task is raised here."""
     tasks = list(tasks)
     jobs = min(n_jobs or available_cores(), len(tasks))
     if jobs <= 1:
         return [function(*task) for task in tasks]
-    from joblib import Parallel, delayed
+    from joblib.externals.loky import get_reusable_executor
 
-    return Parallel(n_jobs=jobs)(delayed(function)(*task) for task in tasks)
+    executor = get_reusable_executor(max_workers=jobs - 1)
+    lock, todo, futures = threading.Lock(), iter(range(len(tasks))), {}
+
+    def take():
+        with lock:
+            return next(todo, None)
+
+    def feed(_=None):
+        """Give a worker the next task when it is free (called again as each one finishes)."""
+        with lock:
+            i = next(todo, None)
+            if i is None:
+                return
+            futures[i] = executor.submit(function, *tasks[i])
+        futures[i].add_done_callback(feed)
+
+    for _ in range(jobs - 1):
+        feed()
+    results = [None] * len(tasks)
+    while (i := take()) is not None:
+        results[i] = function(*tasks[i])
+    with lock:  # every task is taken: the workers' futures are all there
+        mine = dict(futures)
+    for i, future in mine.items():
+        results[i] = future.result()
+    return results
+

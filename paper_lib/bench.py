@@ -1,16 +1,21 @@
-"""Benchmark (``make bench``): the cost-curve sweep old way against new, idle and under load;
-fit times on the real trials; fit time against the number of frames.
+"""Benchmark (``make bench``): the targets of the speed work, old against new in one run.
 
-The sweep (k = 1..40, 10 restarts each, on the walk's reduced data) is timed side by side in
-one run: scikit-learn's k-means in a loop with its default OpenMP threads (the way before),
-and :func:`paper_lib.method.clustering.cost_curve` (k split across worker processes, each fit
-single-threaded); first on an otherwise idle machine, then beside one competing busy process
-that this benchmark starts and stops itself.
+``python -m paper_lib.bench model`` (in one process): the k-means cost curve (k = 1..40, 10
+restarts, the walk's reduced data) by scikit-learn's ``KMeans`` in a loop with its default
+threads against :func:`paper_lib.method.clustering.cost_curve`, alternated, idle and beside one
+busy process that the benchmark starts itself; the whole fit of the walk against that plain
+scikit-learn loop; the fuzzy k-means sweep of the claims (k = 2..40); starting a worker process
+against fitting the walk; and the fit's time against its number of frames, to 100k.
 
-The frames sweep builds 1k, 10k and 100k frames from copies of the walk resampled to a
-spread of frame rates and played back at the capture rate, i.e. the walk time-stretched by
-0.75-2x (each copy its own sequence); it fits with the defaults but a fixed k, so only the
-size changes.
+``python -m paper_lib.bench commands``: whole processes, the code of :data:`BASELINE` (main
+before the speed work) against this checkout, each run of one beside one of the other: ``--help``,
+``fit 16_32 --json`` and ``claims 16_32 --json``, idle and beside one busy process.
+
+``python -m paper_lib.bench explorer``: the widget notebook's stress run (the runner's reply wait).
+
+The machine this runs on is shared and its speed drifts from minute to minute, so every
+comparison alternates the two ways and reports medians and the median of the pairwise ratios;
+seconds from different runs are not comparable.
 """
 
 from __future__ import annotations
@@ -21,19 +26,19 @@ import statistics
 import subprocess
 import sys
 import time
+from contextlib import contextmanager
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
-from sklearn.cluster import KMeans
 
-from .data import load_trial
-from .method import MotionModel
 from .errors import PaperLibError
-from .method.clustering import available_cores, cost_curve
-from .runner import REPLY_SLICE
 
 K_MAX, N_INIT, REPEAT = 40, 10, 5
+#: main before the speed work (issue 22): the "old" of the command bench.
+BASELINE = "5e49983"
+#: The targets, in seconds or as ratios.
+TARGETS = {"help": 0.5, "fit": 1.5, "claims": 4.0, "busy": 1.3, "against_sklearn": 1.5}
 
 
 def _time(fn, repeat=1, stat=min):
@@ -45,62 +50,112 @@ def _time(fn, repeat=1, stat=min):
     return stat(times)
 
 
-def _old_sweep(B):
-    return np.array([KMeans(n_clusters=k, n_init=N_INIT, random_state=0).fit(B).inertia_
-                     for k in range(1, K_MAX + 1)])
+def _alternate(a, b, repeat=REPEAT):
+    """Median seconds of ``a`` and ``b`` run in turn, and the median of the pairwise ratios a/b."""
+    ta, tb = [], []
+    for _ in range(repeat):
+        ta.append(_time(a))
+        tb.append(_time(b))
+    return statistics.median(ta), statistics.median(tb), statistics.median(x / y for x, y in zip(ta, tb))
 
 
-def _new_sweep(B):
-    return cost_curve(B, K_MAX, N_INIT, 0).costs
-
-
-def _pair(B, results):
-    """Median seconds of the old and the new sweep, alternated so both see the same load;
-    every run's costs are added to ``results`` (old, new) for the determinism check."""
-    old, new = [], []
-    for _ in range(REPEAT):
-        old.append(_time(lambda: results[0].append(_old_sweep(B))))
-        new.append(_time(lambda: results[1].append(_new_sweep(B))))
-    return statistics.median(old), statistics.median(new)
-
-
-def _distinct(runs) -> int:
-    """How many different cost curves (bit for bit) the runs gave."""
-    return len({r.tobytes() for r in runs})
-
-
-def sweep_comparison():
-    walk = load_trial("16_32")
-    B = MotionModel(n_clusters=2, k_max=3).fit(walk).reduced_
-    start = time.perf_counter()
-    new_costs = _new_sweep(B)
-    startup = time.perf_counter() - start
-    same = np.array_equal(new_costs, cost_curve(B, K_MAX, N_INIT, 0, n_jobs=1).costs)
-    close = np.allclose(new_costs, _old_sweep(B), rtol=1e-12, atol=0)
-    print(f"cost-curve sweep: walk 16_32, {len(B)} frames x {B.shape[1]} modes, k = 1..{K_MAX}, "
-          f"{N_INIT} restarts, {available_cores()} cores; median of {REPEAT}")
-    print(f"  first call, starting the worker processes: {startup:.2f} s (once per Python process)")
-    print(f"  new costs bit-identical to one process: {same}; equal to the old way's within 1e-12: {close}")
-    results = ([], [])
-    old_idle, new_idle = _pair(B, results)
-    busy = subprocess.Popen([sys.executable, "-c", "while True: pass"])
+@contextmanager
+def _busy():
+    """One competing busy process (a Python loop) for the duration."""
+    proc = subprocess.Popen([sys.executable, "-c", "while True: pass"])
     try:
         time.sleep(0.5)
-        old_busy, new_busy = _pair(B, results)
+        yield
     finally:
-        busy.kill()
-        busy.wait()
-    print(f"  {'':>28} {'idle':>8} {'1 busy':>8} {'busy/idle':>10}")
-    print(f"  {'old: sklearn loop, threads':>28} {old_idle:8.2f} {old_busy:8.2f} {old_busy / old_idle:10.2f}")
-    print(f"  {'new: across k, 1 thread':>28} {new_idle:8.2f} {new_busy:8.2f} {new_busy / new_idle:10.2f}")
-    print(f"  speed-up idle (old/new): {old_idle / new_idle:.2f} (target >= 1.6); "
-          f"new slowed by a busy process: {new_busy / new_idle:.2f} (target <= 1.3); "
-          f"new busy against old idle: {new_busy / old_idle:.2f}")
-    print(f"  determinism over the {2 * REPEAT} runs of each (idle and busy): old way gave "
-          f"{_distinct(results[0])} different cost curves, new way {_distinct(results[1])}")
+        proc.kill()
+        proc.wait()
 
 
-def explorer_stress(runs: int = 30, limit: float = 60.0, reply_slice=REPLY_SLICE, other="06_transition_matrices"):
+def _met(ok: bool) -> str:
+    return "met" if ok else "NOT met"
+
+
+def _sklearn_sweep(B):
+    from sklearn.cluster import KMeans
+
+    return np.array([KMeans(n_clusters=k, n_init=N_INIT, random_state=0).fit(B).inertia_ for k in range(1, K_MAX + 1)])
+
+
+def _import_claims():
+    """What a worker of the claims imports before its first task."""
+    import paper_lib.analysis.claims.run  # noqa: F401
+
+
+def _worker_start() -> float:
+    """Seconds to start one worker process and import the claims in it, in a fresh interpreter."""
+    code = ("import time; t = time.perf_counter()\n"
+            "from joblib.externals.loky import get_reusable_executor\n"
+            "import paper_lib.bench as b\n"
+            "get_reusable_executor(max_workers=1).submit(b._import_claims).result()\n"
+            "print(time.perf_counter() - t)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    return float(out.stdout.split()[-1])
+
+
+def model_comparison():
+    from .data import load_trial
+    from .method import MotionModel
+    from .method.clustering import cost_curve
+    from .method.csspdm import fuzzy_c_means
+
+    walk = load_trial("16_32")
+    B = MotionModel(n_clusters=2, k_max=3).fit(walk).reduced_
+    ours, sklearn = cost_curve(B, K_MAX, N_INIT, 0).costs, _sklearn_sweep(B)
+    print(f"cost curve: walk 16_32, {len(B)} frames x {B.shape[1]} modes, k = 1..{K_MAX}, {N_INIT} restarts; "
+          f"medians of {REPEAT}, alternated")
+    print(f"  paper_lib's costs equal scikit-learn's to a relative 1e-9: "
+          f"{bool(np.allclose(ours, sklearn, rtol=1e-9, atol=0))}")
+    rows = []
+    for label, context in (("idle", None), ("1 busy", _busy)):
+        if context is None:
+            rows.append((label, *_alternate(lambda: _sklearn_sweep(B), lambda: cost_curve(B, K_MAX, N_INIT, 0))))
+        else:
+            with context():
+                rows.append((label, *_alternate(lambda: _sklearn_sweep(B), lambda: cost_curve(B, K_MAX, N_INIT, 0))))
+    print(f"  {'':>8} {'scikit-learn loop (s)':>22} {'paper_lib (s)':>14} {'speed-up':>9}")
+    for label, old, new, ratio in rows:
+        print(f"  {label:>8} {old:22.3f} {new:14.3f} {ratio:9.2f}")
+    print(f"  paper_lib beside a busy process / idle: {rows[1][2] / rows[0][2]:.2f}")
+
+    old, fit, ratio = _alternate(lambda: _sklearn_sweep(B), lambda: MotionModel().fit(walk))
+    print(f"\nthe whole fit of the walk (PDM, cost curve, natural k, CSSPDM, chain) in one process: {fit:.3f} s; "
+          f"the plain scikit-learn sweep on its reduced data: {old:.3f} s; {ratio:.2f}x faster "
+          f"(target >= {TARGETS['against_sklearn']}: {_met(ratio >= TARGETS['against_sklearn'])})")
+
+    centres = cost_curve(B, K_MAX, N_INIT, 0).centres
+    sweep = _time(lambda: [fuzzy_c_means(B, centres[k - 1]) for k in range(2, K_MAX + 1)], 3)
+    iters = [fuzzy_c_means(B, centres[k - 1])[2] for k in range(2, K_MAX + 1)]
+    print(f"fuzzy k-means at k = 2..{K_MAX} from the cost curve's centres (the claims' sweep): {sweep:.3f} s, "
+          f"{sum(iters)} iterations; {sum(i == 300 for i in iters)} of {len(iters)} fits stop at the 300-iteration cap")
+    start = statistics.median(_worker_start() for _ in range(3))
+    print(f"starting one worker process and importing the claims in it: {start:.2f} s (median of 3), against "
+          f"{fit:.2f} s for the whole fit of the walk: a single fit runs in its own process")
+
+    print("\nfit against frames (copies of the walk time-stretched 0.75-2x, each its own sequence; cost curve "
+          "k = 1..40 with 3 restarts, then k = 10), best of 3 below 100k frames")
+    print(f"{'frames':>8} {'seconds':>8} {'us/frame':>9}")
+    for target in (1_000, 10_000, 100_000):
+        motions, total, fps = [], 0, 120.0
+        while total < target:
+            motions.append(replace(walk.resample(fps), frame_time=walk.frame_time))
+            total += motions[-1].n_frames
+            fps = 90.0 + (fps * 7.31) % 150.0  # a spread of rates, 90..240 fps
+        seconds = _time(lambda: MotionModel(n_clusters=10, n_init=3).fit(motions), 1 if target >= 100_000 else 3)
+        print(f"{total:>8} {seconds:8.2f} {1e6 * seconds / total:9.1f}")
+
+    print("\nread_bvh of the walk (581 lines, forward kinematics), best of 5")
+    from .data import fetch_trial, read_bvh
+
+    path = fetch_trial("16_32")
+    print(f"{_time(lambda: read_bvh(path), 5):8.3f} s")
+
+
+def explorer_stress(reply_slice, runs: int = 30, limit: float = 60.0, other="06_transition_matrices"):
     """The explorer notebook (the one with widgets) executed ``runs`` times in a row by the
     ``figures`` command's runner, while another notebook is executed over and over beside it:
     the seconds of each run. Without the runner's sliced wait (``reply_slice=None``), a run
@@ -141,10 +196,8 @@ def explorer_stress(runs: int = 30, limit: float = 60.0, reply_slice=REPLY_SLICE
     return seconds
 
 
-#: main before the shape space and the lazy imports (issue 17): the "old" of the command bench.
-BASELINE = "d915a2f"
-#: The commands timed, each with its repeats (the median is reported).
-COMMANDS = ((("fit", "16_32", "--json"), 3), (("claims", "16_32", "--json"), 1))
+#: The commands timed: (arguments, repeats, target key).
+COMMANDS = ((("--help",), 5, "help"), (("fit", "16_32", "--json"), 5, "fit"), (("claims", "16_32", "--json"), 3, "claims"))
 
 
 def _source_at(commit: str) -> Path:
@@ -160,8 +213,8 @@ def _source_at(commit: str) -> Path:
     return folder
 
 
-def _whole_process(source: Path, args, repeat: int) -> float:
-    """Median seconds of ``python -m paper_lib ARGS`` importing the package from ``source``."""
+def _process(source: Path, args):
+    """A function that runs ``python -m paper_lib ARGS`` importing the package from ``source``."""
     env = {**os.environ, "PYTHONPATH": str(source)}
     env.pop("LOKY_MAX_CPU_COUNT", None)
 
@@ -169,36 +222,30 @@ def _whole_process(source: Path, args, repeat: int) -> float:
         subprocess.run([sys.executable, "-m", "paper_lib", *args], cwd=source, env=env, check=True,
                        stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
-    return _time(once, repeat, statistics.median)
+    return once
 
 
 def command_comparison():
-    """Whole-process ``fit`` and ``claims`` of the walk, the code of :data:`BASELINE` against
-    this one, side by side in one run: idle, then beside one busy process. (The new ``claims``
-    judges protocol v1 and v2 on the same fits, v2 on a cost curve to k = 48 and on shape
-    spaces of its own for claim 7 and the 30 fps diagnostic: more work than the old one.)"""
+    """Whole-process commands, the code of :data:`BASELINE` against this checkout, alternated,
+    idle and then beside one busy process; each line says whether its target is met."""
     import shutil
 
+    from ._parallel import available_cores
+
     old, new = _source_at(BASELINE), Path(__file__).resolve().parents[1]
-    print(f"whole-process command line, {BASELINE} (old) against this checkout (new), {available_cores()} cores")
-    print(f"  {'command':>22} {'':>4} {'idle':>7} {'1 busy':>7} {'busy/idle':>10}")
+    print(f"whole-process command line, {BASELINE} (old) against this checkout (new), {available_cores()} cores, "
+          f"alternated; medians")
+    print(f"  {'command':>22} {'old idle':>9} {'new idle':>9} {'new/old':>8} {'new busy':>9} {'busy/idle':>10}  target")
     try:
-        for args, repeat in COMMANDS:
-            times = {}
-            for label, source in (("old", old), ("new", new)):
-                times[label] = [_whole_process(source, args, repeat)]
-            busy = subprocess.Popen([sys.executable, "-c", "while True: pass"])
-            try:
-                time.sleep(0.5)
-                for label, source in (("old", old), ("new", new)):
-                    times[label].append(_whole_process(source, args, repeat))
-            finally:
-                busy.kill()
-                busy.wait()
-            for label, (idle, loaded) in times.items():
-                print(f"  {' '.join(args):>22} {label:>4} {idle:7.2f} {loaded:7.2f} {loaded / idle:10.2f}"
-                      f"  (median of {repeat})")
-            print(f"  {'':>22} new/old idle: {times['new'][0] / times['old'][0]:.2f}")
+        for args, repeat, key in COMMANDS:
+            old_idle, new_idle, ratio = _alternate(_process(old, args), _process(new, args), repeat)
+            with _busy():
+                new_busy = _time(_process(new, args), repeat, statistics.median)
+            target = f"< {TARGETS[key]:g} s: {_met(new_idle < TARGETS[key])}"
+            if key == "fit":
+                target += f"; busy/idle <= {TARGETS['busy']}: {_met(new_busy / new_idle <= TARGETS['busy'])}"
+            print(f"  {' '.join(args):>22} {old_idle:9.2f} {new_idle:9.2f} {ratio:8.2f} {new_busy:9.2f} "
+                  f"{new_busy / new_idle:10.2f}  {target}")
     finally:
         shutil.rmtree(old, ignore_errors=True)
 
@@ -208,43 +255,20 @@ def main(argv=None):
 
     parser = argparse.ArgumentParser(prog="python -m paper_lib.bench", description=__doc__.split("\n\n")[0])
     parser.add_argument("part", nargs="?", choices=["model", "commands", "explorer"], default="model",
-                        help="model: the sweep and fit times (default); commands: whole-process fit and claims, "
+                        help="model: in-process timings (default); commands: whole-process --help, fit and claims, "
                              "old against new; explorer: the widget notebook's stress run")
     parser.add_argument("--runs", type=int, default=30, help="explorer runs (default 30)")
     parser.add_argument("--nbclient-wait", action="store_true",
                         help="explorer: use nbclient's own wait for replies, to show the stall")
     args = parser.parse_args(argv)
     if args.part == "explorer":
-        explorer_stress(args.runs, reply_slice=None if args.nbclient_wait else REPLY_SLICE)
-        return
-    if args.part == "commands":
+        from .runner import REPLY_SLICE
+
+        explorer_stress(None if args.nbclient_wait else REPLY_SLICE, args.runs)
+    elif args.part == "commands":
         command_comparison()
-        return
-    sweep_comparison()
-
-    print("\nfull fit with defaults (k = 1..40 sweep, natural k), best of 3")
-    print(f"{'trial':>8} {'frames':>7} {'seconds':>8}")
-    for trial in ("16_32", "16_35"):
-        m = load_trial(trial)
-        print(f"{trial:>8} {m.n_frames:>7} {_time(lambda: MotionModel().fit(m), 3):8.2f}")
-
-    walk = load_trial("16_32")
-    print("\nfit against frames (sweep k = 1..40, then k = 10)")
-    print(f"{'frames':>8} {'seconds':>8} {'us/frame':>9}")
-    for target in (1_000, 10_000, 100_000):
-        motions, total, fps = [], 0, 120.0
-        while total < target:
-            motions.append(replace(walk.resample(fps), frame_time=walk.frame_time))
-            total += motions[-1].n_frames
-            fps = 90.0 + (fps * 7.31) % 150.0  # a spread of rates, 90..240 fps
-        seconds = _time(lambda: MotionModel(n_clusters=10, n_init=3).fit(motions))
-        print(f"{total:>8} {seconds:8.2f} {1e6 * seconds / total:9.1f}")
-
-    print("\nread_bvh of the walk (581 lines, forward kinematics), best of 5")
-    from .data import fetch_trial, read_bvh
-
-    path = fetch_trial("16_32")
-    print(f"{_time(lambda: read_bvh(path), 5):8.3f} s")
+    else:
+        model_comparison()
 
 
 if __name__ == "__main__":

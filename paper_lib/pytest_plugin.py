@@ -14,11 +14,6 @@
   under OpenBLAS's Sandybridge kernels (AVX without FMA) unless ``OPENBLAS_CORETYPE`` is set:
   the committed outputs were made with its AVX-512 kernels, so every run of the suite checks
   that they hold on a CPU that rounds differently (on x86-64 Linux, where OpenBLAS reads it).
-* The notebooks' kernels keep the expensive steps they compute in ``data/cache/fits/`` and read
-  back what an earlier process (of this run or of an earlier one, with the same code on the
-  same platform) computed from the same inputs (:mod:`paper_lib.method._memo`; an empty
-  ``PAPER_LIB_CACHE_DIR`` turns it off). The library tests compute everything themselves
-  (``tests/conftest.py``), so that a test comparing two computations compares two.
 """
 
 from __future__ import annotations
@@ -61,8 +56,6 @@ def pytest_configure(config):
         IPyNbCell.compare_outputs = _tolerant(IPyNbCell.compare_outputs)
     if worker:
         return
-    from .method._memo import CACHE_ENV, default_store
-
     if "PAPER_LIB_DATA_MIRROR" not in os.environ and SHARED_MIRROR.is_dir():
         os.environ["PAPER_LIB_DATA_MIRROR"] = str(SHARED_MIRROR)
     # The notebooks' kernels inherit the environment.
@@ -70,7 +63,6 @@ def pytest_configure(config):
         config._paper_lib_figures = tempfile.mkdtemp(prefix="paper_lib_figures_")
         os.environ["PAPER_LIB_FIGURES_DIR"] = config._paper_lib_figures
     os.environ.setdefault("PAPER_LIB_FIGURES_REFERENCE", str(ROOT / "figures"))
-    os.environ.setdefault(CACHE_ENV, str(default_store()))
 
 
 def pytest_report_header(config):

@@ -166,7 +166,6 @@ def run_notebooks(paths, jobs: int, timeout: int, progress=print) -> Report:
     in place (see :func:`execute_notebook`); raise PaperLibError naming every failed one."""
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
-    from .method._memo import CACHE_ENV, default_store
     from .present.reference import CHANGES_ENV
 
     paths = [Path(p) for p in paths]
@@ -174,7 +173,6 @@ def run_notebooks(paths, jobs: int, timeout: int, progress=print) -> Report:
     fd, log = tempfile.mkstemp(prefix="paper_lib_changes_", suffix=".jsonl")
     os.close(fd)
     os.environ[CHANGES_ENV] = log
-    os.environ.setdefault(CACHE_ENV, str(default_store()))  # the kernels share their fits (paper_lib.method._memo)
     meta = {p: settings(p) for p in paths}
     order = sorted(paths, key=lambda p: (bool(meta[p].get("requires")), not meta[p].get("long"), paths.index(p)))
     seconds, notebooks, failed = {}, {}, []

@@ -3,15 +3,6 @@ tolerance) is the plugin paper_lib.pytest_plugin, loaded from pyproject.toml."""
 import pytest
 
 
-@pytest.fixture(autouse=True)
-def _compute_everything(monkeypatch):
-    """Library tests never read a result another process stored (see paper_lib.method._memo):
-    a test that compares two computations must compare two."""
-    from paper_lib.method._memo import CACHE_ENV  # not at import: numpy loads after the plugin's setup
-
-    monkeypatch.delenv(CACHE_ENV, raising=False)
-
-
 @pytest.fixture
 def toy_bvh(write):
     """The shared toy BVH (tests/synthetic.py) written to a file."""

@@ -24,7 +24,6 @@ from tqdm import tqdm
 
 from ..errors import ParameterError
 from .._validation import as_data_matrix, check_range
-from ._memo import shared
 from .kmeans import kmeans
 
 RULES = ("gain", "kneedle")
@@ -68,7 +67,6 @@ def natural_k(ks, costs, rule: str = "gain", tol: float = 0.01) -> int:
     return int(ks[np.argmax((1 - x) - y)])
 
 
-@shared
 def _fit(B, k: int, n_init: int, random_state: int) -> tuple[float, np.ndarray]:
     """One point of the cost curve: the best restart's cost and centres."""
     f = kmeans(B, k, n_init, random_state)

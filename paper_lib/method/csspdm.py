@@ -21,7 +21,6 @@ from ._threads import one_thread
 from .kmeans import kmeans
 from ..errors import ParameterError
 from .._validation import as_data_matrix, check_range
-from ._memo import shared
 
 
 #: Fuzzy k-means' stopping rule: it stops at the first iteration in which no centre moves by
@@ -41,7 +40,6 @@ def _power(x, p: float, out):
     return np.power(x, p, out=out)
 
 
-@shared
 def fuzzy_c_means(B, centres, m: float = 2.0, max_iter: int = MAX_ITER, tol: float = TOL):
     """Fuzzy c-means from initial centres. Returns (centres, memberships (n, k), iterations).
 
