@@ -45,6 +45,7 @@ def _tolerant(compare_outputs):
 
 
 def pytest_configure(config):
+    config.addinivalue_line("markers", "long: a test module much longer than the others (run first)")
     worker = hasattr(config, "workerinput")  # an xdist worker: the controller set the environment
     if not worker and platform.system() == "Linux" and platform.machine() == "x86_64":
         os.environ.setdefault("OPENBLAS_CORETYPE", TEST_CORETYPE)  # before anything loads numpy
@@ -63,6 +64,24 @@ def pytest_configure(config):
         config._paper_lib_figures = tempfile.mkdtemp(prefix="paper_lib_figures_")
         os.environ["PAPER_LIB_FIGURES_DIR"] = config._paper_lib_figures
     os.environ.setdefault("PAPER_LIB_FIGURES_REFERENCE", str(ROOT / "figures"))
+
+
+@functools.lru_cache(maxsize=None)
+def _long_notebook(path: str) -> bool:
+    from .runner import settings
+
+    return bool(settings(path).get("long"))
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """The long test files first (a notebook whose metadata says ``long``, a module marked
+    ``long``), each kept whole, so that ``make test``'s workers do not end with one of them
+    running alone."""
+    def long(item) -> bool:
+        path = str(item.fspath)
+        return _long_notebook(path) if path.endswith(".ipynb") else item.get_closest_marker("long") is not None
+
+    items.sort(key=lambda item: not long(item))
 
 
 def pytest_report_header(config):

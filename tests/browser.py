@@ -177,20 +177,23 @@ def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
     base = f"http://127.0.0.1:{server.server_address[1]}/"
     seen = {"pages": {}, "viewers": {}}
     screenshots.mkdir(parents=True, exist_ok=True)
+    got = {}  # what the page being visited did; the handlers write into it
     try:
         with sync_playwright() as pw:
             browser = pw.chromium.launch(executable_path=chromium(), args=WEBGL_ARGS, timeout=60_000)
             try:
+                # One tab for every page, as a reader clicks through: a new tab per page costs
+                # more than loading the page.
+                page = browser.new_page(viewport={"width": 1300, "height": 900})
+                page.set_default_timeout(timeout * 1000)
+                page.on("console", lambda m: got["console"].append(m.text) if m.type == "error" else None)
+                page.on("pageerror", lambda e: got["console"].append(str(e)))
+                page.on("requestfailed", lambda r: got["failed"].append(r.url))
+                page.on("response", lambda r: got["failed"].append(f"{r.status} {r.url}") if r.status >= 400 else None)
+                page.on("request", lambda r: None if r.url.startswith((base, "data:", "blob:", "about:"))
+                        else got["outside"].append(r.url))
                 for name in pages + viewers:
-                    page = browser.new_page(viewport={"width": 1300, "height": 900})
-                    page.set_default_timeout(timeout * 1000)
-                    got = {"console": [], "failed": [], "outside": [], "images": []}
-                    page.on("console", lambda m, got=got: got["console"].append(m.text) if m.type == "error" else None)
-                    page.on("pageerror", lambda e, got=got: got["console"].append(str(e)))
-                    page.on("requestfailed", lambda r, got=got: got["failed"].append(r.url))
-                    page.on("response", lambda r, got=got: got["failed"].append(f"{r.status} {r.url}") if r.status >= 400 else None)
-                    page.on("request", lambda r, got=got: None if r.url.startswith((base, "data:", "blob:", "about:"))
-                            else got["outside"].append(r.url))
+                    got = seen["pages"].setdefault(name, {"console": [], "failed": [], "outside": [], "images": []})
                     page.goto(base + name, wait_until="load")
                     if name in viewers:
                         canvas = page.locator("canvas").first
@@ -205,8 +208,6 @@ def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
                             "img", "imgs => imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src)")
                         if name == "index.html":
                             page.screenshot(path=str(screenshots / SCREENSHOTS["landing"]))
-                    seen["pages"][name] = got
-                    page.close()
             finally:
                 browser.close()
     finally:

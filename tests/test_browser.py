@@ -4,6 +4,8 @@ import pytest
 
 import browser
 
+pytestmark = pytest.mark.long  # JupyterLab started, the notebook run in Chromium
+
 
 def test_explorer_runs_in_jupyterlab_and_follows_the_k_slider(tmp_path):
     why = browser.missing()

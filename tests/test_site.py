@@ -14,6 +14,7 @@ from paper_lib import site
 from paper_lib.errors import PaperLibError
 
 ROOT = Path(__file__).resolve().parents[1]
+pytestmark = pytest.mark.long  # the site is built, then every page opened in Chromium
 
 
 def text(page: Path) -> str:

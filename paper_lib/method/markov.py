@@ -135,11 +135,19 @@ class MarkovChain(_Walks):
         totals = counts.sum(axis=1)
         P = np.divide(counts, totals[:, None], out=np.zeros_like(counts), where=totals[:, None] > 0)
         P[totals == 0, totals == 0] = 1.0
-        off = P - np.diag(np.diag(P))
+        return self._set(counts, P, occupancy)
+
+    def _set(self, counts, P, occupancy) -> "MarkovChain":
+        """The fitted attributes, and each state's argmax move, found once: the walks from every
+        start (the claims walk every chain many times) only look it up."""
         self.counts_ = counts
         self.transitions_ = P
         self.occupancy_ = occupancy
-        self.dead_ends_ = tuple(int(i) for i in np.flatnonzero(off.sum(axis=1) == 0))
+        off = P.copy()
+        np.fill_diagonal(off, -1.0)
+        best = np.argmax(off, axis=1)
+        self._next = tuple(int(j) if off[i, j] > 0 else None for i, j in enumerate(best))
+        self.dead_ends_ = tuple(i for i, j in enumerate(self._next) if j is None)
         return self
 
     @classmethod
@@ -148,13 +156,8 @@ class MarkovChain(_Walks):
         P = np.asarray(transitions, dtype=float)
         if P.ndim != 2 or P.shape[0] != P.shape[1] or np.any(P < 0) or not np.allclose(P.sum(axis=1), 1):
             raise ParameterError("transitions must be a square matrix of non-negative rows summing to 1")
-        chain = cls(P.shape[0])
-        chain.counts_ = None
-        chain.transitions_ = P
-        chain.occupancy_ = np.ones(P.shape[0]) if occupancy is None else np.asarray(occupancy, dtype=float)
-        off = P - np.diag(np.diag(P))
-        chain.dead_ends_ = tuple(int(i) for i in np.flatnonzero(off.sum(axis=1) == 0))
-        return chain
+        occupancy = np.ones(P.shape[0]) if occupancy is None else np.asarray(occupancy, dtype=float)
+        return cls(P.shape[0])._set(None, P, occupancy)
 
     def dwell_times(self) -> np.ndarray:
         """Expected frames per visit, 1 / (1 - p_ii) (inf for a state never left)."""
@@ -164,10 +167,7 @@ class MarkovChain(_Walks):
 
     def next_state(self, i: int) -> int | None:
         """argmax_{j != i} p_ij, or None from a dead end."""
-        row = self.transitions_[i].copy()
-        row[i] = -1.0
-        j = int(np.argmax(row))
-        return j if row[j] > 0 else None
+        return self._next[i]
 
     def highest_probability_path(self, start: int) -> ProbablePath:
         check_range("start", start, 0, self.n_states - 1, integer=True)
