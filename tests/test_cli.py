@@ -147,3 +147,21 @@ def test_fit_warns_when_the_periods_differ_by_more_than_the_protocols_ten_percen
     assert any("differs from the data's" in w and "+15%" in w for w in result["warnings"])
     calm = strict_json(run("fit", "16_35", "--json").stdout)
     assert abs(calm["period_error"]) <= 0.1 and not any("differs from the data's" in w for w in calm["warnings"])
+
+
+@pytest.mark.parametrize("args, allowed", [
+    (["--help"], ()),
+    (["fit", "16_35", "--json"], ()),
+    (["claims", "16_35", "--json", "--seeds", "1"], ("scipy",)),  # claim 5a's rank correlation: scipy.stats
+])
+def test_a_command_imports_only_what_it_uses(args, allowed):
+    import subprocess
+    import sys
+
+    heavy = ("scipy.stats", "sklearn", "matplotlib", "pyvista", "vtk", "sphinx", "scipy.spatial", "scipy.interpolate")
+    code = (f"import sys\nimport paper_lib.cli\ntry:\n    paper_lib.cli.main({args!r})\nexcept SystemExit:\n    pass\n"
+            f"print(sorted(m for m in sys.modules if m.split('.')[0] in ('scipy', 'sklearn', 'matplotlib', 'pyvista', "
+            f"'vtk', 'sphinx')))")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    loaded = set(eval(out.stdout.strip().splitlines()[-1]))
+    assert not {m for m in loaded if m.startswith(heavy) and not m.startswith(allowed)}, sorted(loaded)
