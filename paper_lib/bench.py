@@ -235,7 +235,7 @@ def command_comparison():
     old, new = _source_at(BASELINE), Path(__file__).resolve().parents[1]
     print(f"whole-process command line, {BASELINE} (old) against this checkout (new), {available_cores()} cores, "
           f"alternated; medians")
-    print(f"  {'command':>22} {'old idle':>9} {'new idle':>9} {'new/old':>8} {'new busy':>9} {'busy/idle':>10}  target")
+    print(f"  {'command':>22} {'old idle':>9} {'new idle':>9} {'speed-up':>8} {'new busy':>9} {'busy/idle':>10}  target")
     try:
         for args, repeat, key in COMMANDS:
             old_idle, new_idle, ratio = _alternate(_process(old, args), _process(new, args), repeat)

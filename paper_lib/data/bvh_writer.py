@@ -24,7 +24,6 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from .._atomic import atomic_path
 from .._geometry import kabsch
@@ -46,6 +45,8 @@ def _swing(a, b) -> np.ndarray:
     other = np.where(np.abs(a[:, :1]) < 0.9, [[1.0, 0, 0]], [[0, 1.0, 0]])
     axis = np.where(flip[:, None], np.cross(a, other), axis)
     axis /= np.maximum(np.linalg.norm(axis, axis=1, keepdims=True), _EPS)
+    from scipy.spatial.transform import Rotation  # half a second to import: only when a BVH is written
+
     return Rotation.from_rotvec(axis * angle[:, None]).as_matrix()
 
 
@@ -62,6 +63,8 @@ def _rotation_columns(skeleton: Skeleton):
 def rest_rotations(template: Motion) -> np.ndarray:
     """Each point's mean local rotation (J_all, 3, 3) over the template's frames (identity
     for points without rotation channels)."""
+    from scipy.spatial.transform import Rotation
+
     out = np.broadcast_to(np.eye(3), (len(template.skeleton.names), 3, 3)).copy()
     for j, (cols, seq) in enumerate(_rotation_columns(template.skeleton)):
         if cols:
@@ -72,6 +75,8 @@ def rest_rotations(template: Motion) -> np.ndarray:
 def solve_rotations(template: Motion, positions) -> np.ndarray:
     """Channel values (n, channels) on the template's skeleton that put its joints where
     ``positions`` (n, J, 3, the template's points in order) say (see module docstring)."""
+    from scipy.spatial.transform import Rotation
+
     sk = template.skeleton
     positions = np.asarray(positions, dtype=float)
     keep = template._keep

@@ -20,7 +20,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from tqdm import tqdm
 
 from ..errors import ParameterError
 from .._validation import as_data_matrix, check_range
@@ -83,9 +82,12 @@ def cost_curve(B, k_max: int = 40, n_init: int = 10, random_state: int = 0, rule
     check_range("n_init", n_init, 1, integer=True)
     if k_max > B.shape[0]:
         raise ParameterError(f"k_max={k_max} is larger than the number of frames ({B.shape[0]})")
-    ks = np.arange(1, k_max + 1)
-    fits = [_fit(B, int(k), n_init, random_state) for k in tqdm(ks, desc="k-means cost curve", disable=not progress,
-                                                              leave=False)]
+    ks = shown = np.arange(1, k_max + 1)
+    if progress:
+        from tqdm import tqdm  # only when asked for: a tenth of a second to import
+
+        shown = tqdm(ks, desc="k-means cost curve", leave=False)
+    fits = [_fit(B, int(k), n_init, random_state) for k in shown]
     costs = np.array([cost for cost, _ in fits])
     return CostCurve(ks=ks, costs=costs, rule=rule, tol=tol, natural_k=natural_k(ks, costs, rule, tol),
                      centres=tuple(centres for _, centres in fits))
