@@ -188,7 +188,9 @@ def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
                 page.set_default_timeout(timeout * 1000)
                 page.on("console", lambda m: got["console"].append(m.text) if m.type == "error" else None)
                 page.on("pageerror", lambda e: got["console"].append(str(e)))
-                page.on("requestfailed", lambda r: got["failed"].append(r.url))
+                # A request the next page's navigation cancels (net::ERR_ABORTED) is not a failure
+                # of either page; a missing file shows as a 404 response.
+                page.on("requestfailed", lambda r: None if "ERR_ABORTED" in (r.failure or "") else got["failed"].append(r.url))
                 page.on("response", lambda r: got["failed"].append(f"{r.status} {r.url}") if r.status >= 400 else None)
                 page.on("request", lambda r: None if r.url.startswith((base, "data:", "blob:", "about:"))
                         else got["outside"].append(r.url))
