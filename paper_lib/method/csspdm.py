@@ -61,19 +61,26 @@ def fuzzy_c_means(B, centres, m: float = 2.0, max_iter: int = MAX_ITER, tol: flo
     frames = np.hstack([B, np.ones((n, 1)), np.einsum("ij,ij->i", B, B)[:, None]])  # (b, 1, |b|^2)
     right = np.ones((t + 2, k))  # (-2 c, |c|^2, 1) per centre
     weighted = np.hstack([B, np.ones((n, 1))])  # sum_i w_ik (b_i, 1): the means' numerators and denominators
-    D, W, ones = np.empty((n, k)), np.empty((n, k)), np.ones(k)
+    # Every array of the loop made once: an iteration is a few microseconds of arithmetic per
+    # cluster, and allocating would cost as much.
+    D, W, ones, row, row_m = np.empty((n, k)), np.empty((n, k)), np.ones(k), np.empty(n), np.empty(n)
+    scaled, new, diff = np.empty((n, t + 1)), np.empty((k, t)), np.empty((k, t))
     for it in range(1, max_iter + 1):
         np.multiply(C.T, -2, out=right[:t])
-        right[t] = np.einsum("ij,ij->i", C, C)
+        np.multiply(C, C, out=diff)
+        diff.sum(axis=1, out=right[t])
         np.matmul(frames, right, out=D)
         np.maximum(D, lowest, out=D)
         _power(D, -1.0 / (m - 1.0), out=D)  # d^(-1/(m-1))
-        row = 1.0 / (D @ ones)  # u_ik = D_ik row_i
+        np.matmul(D, ones, out=row)
+        np.reciprocal(row, out=row)  # u_ik = D_ik row_i
         _power(D, m, out=W)
-        sums = W.T @ (weighted * (row ** m)[:, None])  # sum_i u_ik^m (b_i, 1)
-        new = sums[:, :t] / sums[:, t:]
-        shift = np.abs(new - C).max()
-        C = new
+        np.multiply(weighted, _power(row, m, out=row_m)[:, None], out=scaled)
+        sums = W.T @ scaled  # sum_i u_ik^m (b_i, 1)
+        np.divide(sums[:, :t], sums[:, t:], out=new)
+        np.subtract(new, C, out=diff)
+        shift = np.abs(diff, out=diff).max()
+        C, new = new, C
         if shift < tol:
             break
     return C, D * row[:, None], it
