@@ -13,8 +13,9 @@ beside :mod:`paper_lib.paper` (the paper's own numbers), :mod:`paper_lib.errors`
 command line (``python -m paper_lib``).
 """
 
-__all__ = ["MotionModel", "Motion", "read_bvh", "load_trial", "fetch_trial", "registry", "PaperLibError"]
-_HOME = {"MotionModel": "method", "Motion": "data", "read_bvh": "data", "load_trial": "data", "fetch_trial": "data",
+__all__ = ["MotionModel", "ShapeSpace", "ModelAtK", "Motion", "read_bvh", "load_trial", "fetch_trial", "registry",
+           "PaperLibError"]
+_HOME = {"MotionModel": "method", "ShapeSpace": "method", "ModelAtK": "method", "Motion": "data", "read_bvh": "data", "load_trial": "data", "fetch_trial": "data",
          "registry": "data", "PaperLibError": "errors"}
 
 

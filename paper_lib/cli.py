@@ -133,7 +133,7 @@ def _synthesize(args):
     B = model.synthesize(n, mode=args.mode, random_state=args.seed, curve=args.curve, variation=args.variation)
     print(f"model: {model.n_clusters_} clusters, cycle of {len(model.cycle_)}, period "
           f"{model.cycle_period_frames_:.1f} frames (data: "
-          f"{model.data_period_.frames if model.data_period_ else 'none'}); {n} frames, mode {args.mode}",
+          f"{model.data_period_frames_ or 'none'}); {n} frames, mode {args.mode}",
           file=sys.stderr)
     poses = model.poses(B)
     if suffix in VIDEO_FPS:  # renders follow the body (on the spot): it stays large in the frame

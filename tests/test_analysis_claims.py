@@ -26,7 +26,7 @@ class Toy:
         self.cycle_ = self.chain_.dominant_cycle()
         self.cycle_period_frames_ = self.chain_.cycle_period(self.cycle_)
         self._onset = onset
-        self.data_period_ = None if data_period is None else type("P", (), {"frames": data_period})()
+        self.data_period_frames_ = data_period
         self.cost_curve_ = cost_curve
 
     frame_time_ = 1 / 120
@@ -42,7 +42,7 @@ class Toy:
         return self.chain_.paths()
 
     def path_from(self, cluster):
-        return self.chain_.path_from(cluster)
+        return self.chain_.highest_probability_path(cluster)
 
     def cycle_period(self, cycle):
         return self.chain_.cycle_period(cycle)
@@ -325,8 +325,11 @@ def test_claims_3b_and_6b_are_not_testable_without_a_start_up():
 
 def test_claim_4_v2_is_the_period_at_k_alone():
     class AtK(Toy):
-        def with_clusters(self, k):
-            return self
+        settings = {}
+
+        @property
+        def space_(self):
+            return type("Space", (), {"at": lambda space, k, **settings: self})()
 
     walk = AtK([loop(range(4), 5)], data_period=20)
     assert judge_v2.period_at(walk, sweep([0.5] * 7 + [1.02] * 31), 30).verdict == HOLDS  # not singled out: holds

@@ -15,7 +15,7 @@ def walk():
 
 @pytest.fixture(scope="module")
 def synthesised(walk, tmp_path_factory):
-    model = pl.MotionModel().fit(walk).with_clusters(30)
+    model = pl.ShapeSpace().fit(walk).at(30)
     poses = model.travel(model.poses(model.synthesize(600)))
     path = write_bvh(tmp_path_factory.mktemp("bvh") / "walk.bvh", model.template_, poses, model.frame_time_)
     return model, poses, path

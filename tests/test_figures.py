@@ -123,14 +123,13 @@ def last_bits_models():
     the BVH files one floating-point step up), as another CPU's rounding would."""
     import dataclasses
 
-    from paper_lib import MotionModel, load_trial
+    from paper_lib import ShapeSpace, load_trial
 
     def perturbed(trial):
         m = load_trial(trial)
         return dataclasses.replace(m, values=np.nextafter(m.values, np.inf))
 
-    return (MotionModel().fit(perturbed("16_35")).with_clusters(25),
-            MotionModel().fit(perturbed("16_32")).with_clusters(30))
+    return (ShapeSpace().fit(perturbed("16_35")).at(25), ShapeSpace().fit(perturbed("16_32")).at(30))
 
 
 COMMITTED_FIGURE_7 = FIGURES / "fig07_constraints_paper_k.png"
@@ -143,7 +142,7 @@ def test_figure_7_from_models_perturbed_in_the_last_bits_is_within_tolerance(las
 
 def test_figure_7_at_k_29_instead_of_30_is_beyond(last_bits_models):
     run, walk = last_bits_models
-    result = reference.compare_pixels(_figure_7((run, walk.with_clusters(29))), iio.imread(COMMITTED_FIGURE_7))
+    result = reference.compare_pixels(_figure_7((run, walk.space_.at(29))), iio.imread(COMMITTED_FIGURE_7))
     assert not result.within and result.beyond > 1000
 
 
@@ -152,13 +151,13 @@ def test_figure_7_with_one_patch_moved_is_beyond(last_bits_models):
     import dataclasses
 
     run, walk = last_bits_models
-    moved = copy.copy(walk)
-    moved.csspdm_ = copy.copy(walk.csspdm_)
+    csspdm = copy.copy(walk.csspdm_)
+    moved = dataclasses.replace(walk, csspdm_=csspdm)
     patches = list(walk.csspdm_.patches_)
     extent = np.ptp(walk.reduced_[:, :2], axis=0)
     patches[5] = dataclasses.replace(patches[5], mean=patches[5].mean + np.r_[0.02 * extent, np.zeros(len(
         patches[5].mean) - 2)])  # 2% of the data's extent: a few pixels
-    moved.csspdm_.patches_ = tuple(patches)
+    csspdm.patches_ = tuple(patches)
     result = reference.compare_pixels(_figure_7((run, moved)), iio.imread(COMMITTED_FIGURE_7))
     assert not result.within, result.describe("fig07")
     # only round the moved patch: the rest of the figure is unchanged

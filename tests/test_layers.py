@@ -59,3 +59,56 @@ def test_every_module_is_in_a_layer():
     for path in MODULES:
         top = path.relative_to(PACKAGE).parts[0].removesuffix(".py")
         assert top in LAYERS, f"{path}: add it to a layer (see CONTRIBUTING.md)"
+
+
+def _module_of(path: Path) -> str:
+    parts = list(path.relative_to(PACKAGE).with_suffix("").parts)
+    return ".".join(["paper_lib", *(parts[:-1] if parts[-1] == "__init__" else parts)])
+
+
+def _graph() -> dict:
+    """paper_lib module -> the paper_lib modules it imports (anywhere in the file, a name
+    imported from a package counted as that package unless it is one of its modules)."""
+    modules = {_module_of(p): p for p in MODULES}
+    graph = {}
+    for name, path in modules.items():
+        targets = set()
+        for t in _imports(path):
+            while t not in modules and "." in t:
+                t = t.rsplit(".", 1)[0]
+            if t in modules and t != name:
+                targets.add(t)
+        graph[name] = targets
+    return graph
+
+
+def _cycles(graph) -> list:
+    """Every circle of imports among modules (a package importing its own modules, or they it,
+    is none), as a list of modules."""
+    out, state = [], {}
+
+    def visit(node, stack):
+        state[node] = "open"
+        stack.append(node)
+        for nxt in graph[node]:
+            if nxt.startswith(node + ".") or node.startswith(nxt + "."):  # a package and its own modules
+                continue
+            if state.get(nxt) == "open":
+                out.append(stack[stack.index(nxt):] + [nxt])
+            elif nxt not in state:
+                visit(nxt, stack)
+        stack.pop()
+        state[node] = "done"
+
+    for node in sorted(graph):
+        if node not in state:
+            visit(node, [])
+    return out
+
+
+def test_no_module_imports_one_that_imports_it_back():
+    assert _cycles(_graph()) == []
+
+
+def test_a_circle_is_found():
+    assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c", "a"]]

@@ -5,7 +5,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from paper_lib.errors import ParameterError
-from paper_lib.method.markov import MarkovChain, SecondOrderChain, canonical_cycle
+from paper_lib.method.markov import MarkovChain, SecondOrderChain, canonical_cycle, runs
 from paper_lib.method.periods import data_period
 
 from synthetic import figure_eight, fit_chain, loop
@@ -87,7 +87,7 @@ def test_second_order_chain_keeps_both_lobes_of_a_figure_eight():
 
 def test_second_order_chain_counts_within_sequences():
     chain = SecondOrderChain(4).fit([np.array([0, 0, 1, 1, 2]), np.array([3, 3, 0, 0, 0, 1])])
-    assert chain.counts_ == {(0, 1): {2: 1}, (3, 0): {1: 1}}
+    assert chain.triples_ == {(0, 1): {2: 1}, (3, 0): {1: 1}}
     assert chain.dwell_ == {(0, 1): 2.0, (3, 0): 3.0}  # first runs (no context) and last runs (cut) left out
     assert chain.next_state(1, 2) is None
     assert chain.entries_ == {(0, 1): 2, (1, 2): 1, (3, 0): 1} and chain.dead_ends_ == (2,)
@@ -123,7 +123,10 @@ def test_both_chains_answer_the_same_questions():
         assert chain.cycle_period(cycle) == pytest.approx(chain.dwell_along(cycle).sum())
         assert all(p.cycle for p in chain.paths()) and chain.dead_ends_ == ()
         for state in range(12):  # the walk from any cluster ends on one of the cycles
-            assert canonical_cycle(chain.path_from(state).cycle) in cycles
+            assert canonical_cycle(chain.highest_probability_path(state).cycle) in cycles
+        np.testing.assert_allclose(chain.transitions_.sum(axis=1), 1.0)  # Figure 9's matrix, either order
+        np.testing.assert_array_equal(chain.transitions_, first.transitions_)
+        assert len(chain.sample(50, start=int(cycle[0]), random_state=3)) == 50
     with pytest.raises(ParameterError, match="order must be one of 1, 2"):
         chain_of_order(3, 12)
 
@@ -131,5 +134,20 @@ def test_both_chains_answer_the_same_questions():
 def test_the_second_order_walk_from_a_cluster_enters_it_the_most_common_way():
     labels = np.array([0, 1, 2, 0, 1, 2, 3, 1, 2, 0, 1, 2])  # 1 is entered from 0 three times, from 3 once
     chain = SecondOrderChain(4).fit([labels])
-    assert chain.path_from(1).cycle == (1, 2, 0)
-    assert chain.path_from(3).transient[:1] == (3,)
+    assert chain.highest_probability_path(1).cycle == (1, 2, 0)
+    assert chain.highest_probability_path(3).transient[:1] == (3,)
+
+
+def test_a_sequence_sampled_from_the_second_order_chain_follows_it():
+    # the figure-eight: the crossing cluster goes on to either lobe depending on where it came from
+    X = figure_eight(period=100)
+    _, _, cs, _ = fit_chain(X, 12)
+    chain = SecondOrderChain(12).fit([cs.labels_])
+    visited, _ = runs(chain.sample(5000, start=int(chain.dominant_cycle()[0]), random_state=2))
+    triples = list(zip(visited[:-2], visited[1:-1], visited[2:]))
+    assert len(triples) > 100
+    assert all(chain.triples_.get((int(a), int(b)), {}).get(int(c), 0) > 0 for a, b, c in triples)
+    # the first-order chain's samples break that: it forgets which lobe the crossing was entered from
+    visited, _ = runs(MarkovChain(12).fit([cs.labels_]).sample(5000, start=int(chain.dominant_cycle()[0]), random_state=2))
+    assert not all(chain.triples_.get((int(a), int(b)), {}).get(int(c), 0) > 0
+                   for a, b, c in zip(visited[:-2], visited[1:-1], visited[2:]))

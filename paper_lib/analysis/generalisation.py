@@ -22,7 +22,7 @@ def trial_outcomes(trials) -> list:
         kind = registry()[t].kind
         m = study.model(t)
         rows.append(outcome(m, f"{t} ({kind}), natural k"))
-        rows.append(outcome(m.with_clusters(paper.CLUSTERS[kind]), f"{t} ({kind}), the paper's k"))
+        rows.append(outcome(m.space_.at(paper.CLUSTERS[kind], **m.settings), f"{t} ({kind}), the paper's k"))
     return rows
 
 
@@ -40,7 +40,7 @@ class CombinedModel:
     data_period: int | None
     cycle_length: int
     cycle_period: float
-    period_error: float
+    period_error: float | None
 
     @property
     def none_across_joins(self) -> bool:
@@ -52,9 +52,8 @@ def combined(trials, size: str = "auto") -> CombinedModel:
     """One default model of ``trials`` (several subjects scaled to the first one's standing
     height: ``size``) against each trial's own model."""
     m = MotionModel(size=size).fit([load_trial(t) for t in trials])
-    parts = [study.model(t).data_period_ for t in trials]
+    parts = [study.model(t).data_period_frames_ for t in trials]
     return CombinedModel(tuple(trials), m.n_frames_, len(m.sequence_lengths_), int(m.transition_counts_.sum()),
                          tuple(round(float(s), 4) for s in m.size_scale_),
-                         tuple(None if p is None else p.frames for p in parts), m.n_clusters_,
-                         None if m.data_period_ is None else m.data_period_.frames, len(m.cycle_),
+                         tuple(parts), m.n_clusters_, m.data_period_frames_, len(m.cycle_),
                          m.cycle_period_frames_, m.period_error())

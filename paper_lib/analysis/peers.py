@@ -65,7 +65,7 @@ def compare(model, **options) -> dict:
         "same cycle states": sorted(cycle) == sorted(model.cycle_),
         "ours: cycle period (fr)": round(model.cycle_period_frames_, 1),
         "HMM: cycle period (fr)": round(chain.cycle_period(cycle), 1) if cycle else None,
-        "data period (fr)": model.data_period_.frames,
+        "data period (fr)": model.data_period_frames_,
         "ours: mean dwell on cycle (fr)": round(float(ours_dwell.mean()), 2),
         "HMM: mean dwell on cycle (fr)": round(float(hmm_dwell.mean()), 2) if cycle else None,
         "label agreement (adjusted Rand)": round(float(adjusted_rand_score(model.labels_, labels)), 3),

@@ -16,26 +16,30 @@ from ..method import MotionModel
 
 @dataclass(frozen=True)
 class Outcome:
+    """One model's key numbers under one setting (``value``: the swept parameter's value, if any);
+    ``data_period`` and ``period_error`` are None where the motion shows no period."""
+
     setting: str
     n_modes: int
     natural_k: int
     k: int
     cycle_length: int
-    data_period: float
+    data_period: int | None
     cycle_period: float
-    period_error: float
+    period_error: float | None
     frame_time: float
+    value: object = None
 
 
-def outcome(model: MotionModel, setting: str) -> Outcome:
-    data = model.data_period_.frames if model.data_period_ is not None else float("nan")
-    return Outcome(setting, model.n_modes_, model.natural_k_, model.n_clusters_,
-                   len(model.cycle_), data, model.cycle_period_frames_, model.period_error(), model.frame_time_)
+def outcome(model, setting: str, value=None) -> Outcome:
+    return Outcome(setting, model.n_modes_, model.natural_k_, model.n_clusters_, len(model.cycle_),
+                   model.data_period_frames_, model.cycle_period_frames_, model.period_error(), model.frame_time_,
+                   value)
 
 
 def sweep(motions, parameter: str, values, **base) -> list[Outcome]:
     """Fit once per value of one MotionModel parameter, the others at ``base`` (defaults)."""
-    return [outcome(MotionModel(**{**base, parameter: v}).fit(motions), f"{parameter}={v}") for v in values]
+    return [outcome(MotionModel(**{**base, parameter: v}).fit(motions), f"{parameter}={v}", v) for v in values]
 
 
 @dataclass(frozen=True)
@@ -52,12 +56,12 @@ class OrderComparison:
     order2_error_context_dwell: float
 
 
-def order_comparison(model: MotionModel, ks) -> list[OrderComparison]:
+def order_comparison(model, ks) -> list[OrderComparison]:
     """First- against second-order chain at each k (see :class:`OrderComparison`), both on the
     model's shape space."""
     rows = []
     for k in ks:
-        first, second = (model.with_params(n_clusters=int(k), order=order) for order in (1, 2))
+        first, second = (model.space_.at(int(k), **{**model.settings, "order": order}) for order in (1, 2))
         cycle2 = second.cycle_
         rows.append(OrderComparison(int(k), len(first.cycle_), first.period_error(), len(cycle2), len(set(cycle2)),
                                     first.period_error(first.cycle_period(cycle2)), second.period_error()))

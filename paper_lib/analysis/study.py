@@ -13,7 +13,8 @@ from functools import lru_cache
 import numpy as np
 
 from ..data import load_trial
-from ..method import MotionModel
+from ..method import ModelAtK, ShapeSpace
+from ..method.model import split
 
 TRIALS = {"run": ("16_35",), "run_pair": ("16_35", "16_46"), "walk": ("16_32",), "run_fast": ("16_46",)}
 #: The kind of motion of each data set: whose number of clusters the paper gives.
@@ -30,21 +31,24 @@ def motions(name: str):
     return tuple(load_trial(t) for t in TRIALS.get(name, tuple(name.split("+"))))
 
 
-def model(name: str, **params) -> MotionModel:
-    """The model of data set (or trial) ``name`` fitted with ``params`` (MotionModel's
-    documented defaults otherwise), cached for the kernel's lifetime: a parameter given at its
-    default is the same model as one left out."""
-    return _model(name, tuple(sorted({**MotionModel().get_params(), **params}.items())))
+def space(name: str, **params) -> ShapeSpace:
+    """The shape space (steps 1-4) of data set (or trial) ``name`` with ``params`` (ShapeSpace's
+    documented defaults otherwise), fitted once for the kernel's lifetime: a parameter given at
+    its default is the same space as one left out."""
+    return _space(name, tuple(sorted({**ShapeSpace().get_params(), **params}.items())))
 
 
 @lru_cache(maxsize=None)
-def _model(name: str, params: tuple) -> MotionModel:
-    return MotionModel(**dict(params)).fit(motions(name))
+def _space(name: str, params: tuple) -> ShapeSpace:
+    return ShapeSpace(**dict(params)).fit(motions(name))
 
 
-def at_k(name: str, k: int) -> MotionModel:
-    """The default model of ``name`` at k clusters (e.g. the paper's k), on its shape space."""
-    return model(name).with_clusters(k)
+def model(name: str, **params) -> ModelAtK:
+    """The model of data set (or trial) ``name``: :func:`space` with the shape-space parameters
+    among ``params``, at ``n_clusters`` (None: the natural k) with the rest (MotionModel's
+    parameters, each at its documented default when left out)."""
+    space_params, k, at = split(params)
+    return space(name, **space_params).at(k, **at)
 
 
 def describe(name: str) -> str:
@@ -54,8 +58,8 @@ def describe(name: str) -> str:
     for i, (t, m) in enumerate(zip(TRIALS[name], motions(name))):
         lines.append(f"{t}: {m.n_frames} frames, {m.n_frames * m.frame_time:.2f} s at {m.fps:.0f} fps, "
                      f"steady gait from frame {mod.gait_onset(i)}")
-    lines.append(f"{LABELS[name]}: data period {mod.data_period_.frames} frames "
-                 f"({mod.data_period_.seconds(mod.frame_time_):.3f} s)")
+    lines.append(f"{LABELS[name]}: data period {mod.data_period_frames_} frames "
+                 f"({mod.data_period_frames_ * mod.frame_time_:.3f} s)")
     return "\n".join(lines)
 
 
@@ -64,7 +68,7 @@ def startup_and_stride(name: str, n_startup: int = 4, n_stride: int = 6):
     stride: ``n_startup`` evenly from the first frame to the gait onset, then ``n_stride``
     evenly over one data period from the onset."""
     m = model(name)
-    onset, period = m.gait_onset(), m.data_period_.frames
+    onset, period = m.gait_onset(), m.data_period_frames_
     startup = np.linspace(0, onset, n_startup, endpoint=False)
     stride = onset + np.arange(n_stride) * period / n_stride
     return np.round(np.r_[startup, stride]).astype(int)

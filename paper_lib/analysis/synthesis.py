@@ -66,7 +66,7 @@ def evaluate(model, n_frames: int, modes=("cycle", "sample"), return_factor: int
         projected = model.closest_allowable(raw)[0]
         before, after = model.deformity(raw), model.deformity(projected)
         rows.append(SynthesisCheck(
-            mode, model.data_period_.frames, model.cycle_period_frames_,
+            mode, model.data_period_frames_, model.cycle_period_frames_,
             synthesised_period(model, projected, mode, return_factor * n_frames),
             (before["bone_length_error"], after["bone_length_error"]),
             (before["distance_to_model"], after["distance_to_model"])))

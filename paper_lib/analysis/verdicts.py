@@ -183,7 +183,7 @@ def headline_model(name: str, claim: str, seed: int = 0, version: str = claims.C
     the k ``claim`` is headlined at in ``version``."""
     m = study.model(name, random_state=seed, **claims.JUDGED, **params)
     kind = protocol_sets()[name][1]
-    return m.with_clusters(claims.judged_k(m, kind)[claims.protocol.headline(claim, version)])
+    return m.space_.at(claims.judged_k(m, kind)[claims.protocol.headline(claim, version)], **m.settings)
 
 
 def deformity_by_patch_variance(matrix: Matrix, values=(1.0, 0.9, 0.5), seed: int = 0) -> dict:
@@ -192,7 +192,7 @@ def deformity_by_patch_variance(matrix: Matrix, values=(1.0, 0.9, 0.5), seed: in
     out = {}
     for s in matrix.headline_sets("v2"):
         k = matrix.judged[s][matrix.seeds.index(seed)].k["paper_k"]
-        space = study.model(s, random_state=seed, variance_kept=DEFORMITY_VARIANCE, k_max=3).space_  # as claim 7's
+        space = study.space(s, random_state=seed, variance_kept=DEFORMITY_VARIANCE, k_max=3)  # as claim 7's
         out[s] = {v: (claims.judge_v2.deformity(space.at(k, patch_variance_kept=v)),
                       claims.judge_v2.projection(space.at(k, patch_variance_kept=v))) for v in values}
     return out
@@ -200,8 +200,11 @@ def deformity_by_patch_variance(matrix: Matrix, values=(1.0, 0.9, 0.5), seed: in
 
 def projection_by_patch_variance(matrix: Matrix, values=(1.0, 0.9, 0.5), seed: int = 0) -> dict:
     """v1's claim 7 at the paper's k for each patch variance kept: {set: {value: Claim}}."""
-    return {s: {v: claims.projection(headline_model(s, "7", seed, "v1").with_params(patch_variance_kept=v))
-                for v in values} for s in matrix.headline_sets("v1")}
+    def at(s, v):
+        m = headline_model(s, "7", seed, "v1")
+        return m.space_.at(m.n_clusters_, **{**m.settings, "patch_variance_kept": v})
+
+    return {s: {v: claims.projection(at(s, v)) for v in values} for s in matrix.headline_sets("v1")}
 
 
 def several_cycles(matrix: Matrix, k_name: str, version: str = claims.CURRENT) -> dict:

@@ -97,10 +97,12 @@ class Motion:
     positions: np.ndarray = field(init=False, repr=False)
 
     def __post_init__(self):
-        object.__setattr__(self, "positions", forward_kinematics(self.skeleton, self.values)[:, self._keep])
+        object.__setattr__(self, "positions", forward_kinematics(self.skeleton, self.values)[:, self.points])
 
     @property
-    def _keep(self) -> np.ndarray:
+    def points(self) -> np.ndarray:
+        """The skeleton points ``positions`` holds, in order: every joint, and the end sites when
+        ``include_end_sites``."""
         return np.flatnonzero(self.include_end_sites | ~self.skeleton.is_end_site)
 
     @property
@@ -113,19 +115,19 @@ class Motion:
 
     @property
     def names(self) -> tuple[str, ...]:
-        return tuple(self.skeleton.names[i] for i in self._keep)
+        return tuple(self.skeleton.names[i] for i in self.points)
 
     @property
     def parents(self) -> np.ndarray:
         """Parent index of each point within ``positions`` (-1 for the root)."""
-        keep = self._keep
+        keep = self.points
         remap = np.full(len(self.skeleton.names), -1)
         remap[keep] = np.arange(len(keep))
         return np.where(self.skeleton.parents[keep] >= 0, remap[self.skeleton.parents[keep]], -1)
 
     @property
     def offsets(self) -> np.ndarray:
-        return self.skeleton.offsets[self._keep]
+        return self.skeleton.offsets[self.points]
 
     def bone_lengths(self) -> np.ndarray:
         """The skeleton's bone lengths for the points in ``positions`` (0 for the root)."""

@@ -79,7 +79,7 @@ def solve_rotations(template: Motion, positions) -> np.ndarray:
 
     sk = template.skeleton
     positions = np.asarray(positions, dtype=float)
-    keep = template._keep
+    keep = template.points
     if positions.ndim != 3 or positions.shape[1:] != (len(keep), 3):
         raise ParameterError(f"positions must be (frames, {len(keep)}, 3) for this skeleton; got {positions.shape}")
     if not np.all(np.isfinite(positions)):

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import paper
 from .._ties import first_max, first_min
 from ._threads import one_thread
 from .kmeans import kmeans
@@ -117,7 +118,7 @@ class Patch:
         return pts[:, list(dims)]
 
 
-def fit_patch(B_members, members, bound: float = 3.0, variance_kept: float = 1.0, centre=None) -> Patch:
+def fit_patch(B_members, members, bound: float = paper.BOUND, variance_kept: float = 1.0, centre=None) -> Patch:
     """Local PCA of one cluster's members. A cluster of one frame is a point patch."""
     mean = B_members.mean(axis=0) if len(B_members) else np.asarray(centre, dtype=float)
     t = B_members.shape[1]
@@ -153,7 +154,7 @@ class CSSPDM:
     centres_ (k, t), memberships_ (n, k), labels_ (n,), patches_ (tuple of Patch).
     """
 
-    def __init__(self, n_clusters: int, fuzziness: float = 2.0, bound: float = 3.0,
+    def __init__(self, n_clusters: int, fuzziness: float = 2.0, bound: float = paper.BOUND,
                  patch_variance_kept: float = 1.0, n_init: int = 10, random_state: int = 0):
         self.n_clusters = n_clusters
         self.fuzziness = fuzziness

@@ -13,16 +13,18 @@ self-transitions are ignored, or the chain would never move. From a dead end the
 move, and the path stops there.
 
 Both chains of the model, :class:`MarkovChain` (the paper's, order 1) and
-:class:`SecondOrderChain` (beyond the paper), answer the same questions, which is all the
-model, the claims and the figures ask of a chain: :meth:`~MarkovChain.dominant_cycle`,
-:meth:`~MarkovChain.cycles` (every cycle and the starts whose walks end on it),
-:meth:`~MarkovChain.paths` and :meth:`~MarkovChain.path_from` (the argmax walk from every
-start, or from one cluster), :meth:`~MarkovChain.dwell_along` (expected frames per visit of
-each cluster round a cycle), :meth:`~MarkovChain.cycle_period` and ``dead_ends_``.
+:class:`SecondOrderChain` (beyond the paper), are a :class:`Chain`: they answer the same
+questions with the same signatures, which is all the model, the claims and the figures ask of a
+chain: :meth:`~Chain.highest_probability_path` (the argmax walk from one cluster),
+:meth:`~Chain.paths` (from every start), :meth:`~Chain.cycles` (every cycle and the starts whose
+walks end on it), :meth:`~Chain.dominant_cycle`, :meth:`~Chain.dwell_along` (expected frames per
+visit of each cluster round a cycle), :meth:`~Chain.cycle_period`, :meth:`~Chain.sample` (a
+random label sequence) and the frame-to-frame ``transitions_`` of Figure 9.
 """
 
 from __future__ import annotations
 
+from abc import ABC, abstractmethod
 from collections import Counter
 from dataclasses import dataclass
 
@@ -75,14 +77,65 @@ def most_common_cycle(cycles) -> tuple[int, ...]:
     return max(counts, key=lambda c: (counts[c], len(c), tuple(-x for x in c)))
 
 
-class _Walks:
-    """What both chains derive from their argmax walks (see the module docstring)."""
+def _frame_counts(sequences, n: int):
+    """(counts (n, n) of label(t) -> label(t+1) within sequences, the row-normalised matrix p_ij
+    with p_ii = 1 for a state never left, frames per state) of label sequences."""
+    if isinstance(sequences, np.ndarray) and sequences.ndim == 1:
+        sequences = [sequences]
+    sequences = [np.asarray(s) for s in sequences]
+    if not sequences or any(len(s) == 0 for s in sequences):
+        raise ParameterError("every label sequence must hold at least one frame")
+    counts = np.zeros((n, n))
+    occupancy = np.zeros(n)
+    for s in sequences:
+        if not np.issubdtype(s.dtype, np.integer) or s.min() < 0 or s.max() >= n:
+            raise ParameterError(f"labels must be integers in [0, {n - 1}]")
+        np.add.at(counts, (s[:-1], s[1:]), 1)
+        occupancy += np.bincount(s, minlength=n)
+    totals = counts.sum(axis=1)
+    P = np.divide(counts, totals[:, None], out=np.zeros_like(counts), where=totals[:, None] > 0)
+    P[totals == 0, totals == 0] = 1.0
+    return sequences, counts, P, occupancy
 
+
+class Chain(ABC):
+    """What a chain of either order answers (see the module docstring): fitted on label
+    sequences, it gives the highest-probability path from a cluster, every start's path, the
+    cycles they end on, the expected frames round a cycle, and label sequences sampled from it.
+
+    Attributes (after fit), whatever the order: ``counts_`` (n, n), the frame-to-frame
+    transitions counted within sequences; ``transitions_`` (n, n), their row-normalised matrix
+    p_ij (Figure 9: what the data do from one frame to the next, whatever the order that predicts
+    the cycle); ``occupancy_`` (n,), frames per state; ``dead_ends_``, the states a walk stops at.
+    """
+
+    def __init__(self, n_states: int):
+        self.n_states = n_states
+
+    @abstractmethod
+    def fit(self, sequences) -> "Chain":
+        """Fit on one label sequence (a 1-D array) or several (never counted across their joins)."""
+
+    @abstractmethod
+    def highest_probability_path(self, start: int) -> ProbablePath:
+        """The argmax walk from cluster ``start`` (section 3.4)."""
+
+    @abstractmethod
     def paths(self) -> list[ProbablePath]:
-        raise NotImplementedError
+        """The walk from every start."""
 
+    @abstractmethod
     def dwell_along(self, cycle) -> np.ndarray:
-        raise NotImplementedError
+        """Expected frames per visit of each cluster round ``cycle``."""
+
+    @abstractmethod
+    def sample(self, n_frames: int, start: int, random_state: int = 0) -> np.ndarray:
+        """A random label sequence of ``n_frames`` from the chain, from cluster ``start``."""
+
+    def _fit_frames(self, sequences):
+        check_range("n_states", self.n_states, 1, integer=True)
+        sequences, self.counts_, self.transitions_, self.occupancy_ = _frame_counts(sequences, self.n_states)
+        return sequences
 
     def cycles(self) -> dict:
         """Every cycle the walks from every start end on, written from its lowest state, with
@@ -102,48 +155,27 @@ class _Walks:
         """Expected frames to go once round the cycle: the sum of its dwell times."""
         return float(self.dwell_along(cycle).sum()) if len(cycle) else float("nan")
 
+    def cycle_order(self, cycle) -> np.ndarray:
+        """A permutation of the states: the cycle in order, then every other state by id.
+        Reorders the transition matrix so the cycle shows as a band beside the diagonal."""
+        first = list(dict.fromkeys(int(s) for s in cycle))  # an order-2 cycle may pass a cluster twice
+        return np.array(first + [s for s in range(self.n_states) if s not in set(first)], dtype=int)
 
-class MarkovChain(_Walks):
-    """First-order Markov chain over ``n_states`` cluster labels.
 
-    Attributes
-    ----------
-    counts_ (n, n): transitions counted within sequences.
-    transitions_ (n, n): row-normalised counts (rows sum to 1; see module docstring).
-    dead_ends_: states that are never left for another state.
-    occupancy_ (n,): frames spent in each state.
+class MarkovChain(Chain):
+    """First-order Markov chain over ``n_states`` cluster labels: the paper's.
+
+    Attributes: those of :class:`Chain`; a state never left gets p_ii = 1.
     """
 
-    def __init__(self, n_states: int):
-        self.n_states = n_states
-
     def fit(self, sequences) -> "MarkovChain":
-        check_range("n_states", self.n_states, 1, integer=True)
-        if isinstance(sequences, np.ndarray) and sequences.ndim == 1:
-            sequences = [sequences]
-        sequences = [np.asarray(s) for s in sequences]
-        if not sequences or any(len(s) == 0 for s in sequences):
-            raise ParameterError("every label sequence must hold at least one frame")
-        n = self.n_states
-        counts = np.zeros((n, n))
-        occupancy = np.zeros(n)
-        for s in sequences:
-            if not np.issubdtype(s.dtype, np.integer) or s.min() < 0 or s.max() >= n:
-                raise ParameterError(f"labels must be integers in [0, {n - 1}]")
-            np.add.at(counts, (s[:-1], s[1:]), 1)
-            occupancy += np.bincount(s, minlength=n)
-        totals = counts.sum(axis=1)
-        P = np.divide(counts, totals[:, None], out=np.zeros_like(counts), where=totals[:, None] > 0)
-        P[totals == 0, totals == 0] = 1.0
-        return self._set(counts, P, occupancy)
+        self._fit_frames(sequences)
+        return self._moves()
 
-    def _set(self, counts, P, occupancy) -> "MarkovChain":
-        """The fitted attributes, and each state's argmax move, found once: the walks from every
-        start (the claims walk every chain many times) only look it up."""
-        self.counts_ = counts
-        self.transitions_ = P
-        self.occupancy_ = occupancy
-        off = P.copy()
+    def _moves(self) -> "MarkovChain":
+        """Each state's argmax move, found once: the walks from every start (the claims walk every
+        chain many times) only look it up."""
+        off = self.transitions_.copy()
         np.fill_diagonal(off, -1.0)
         best = np.argmax(off, axis=1)
         self._next = tuple(int(j) if off[i, j] > 0 else None for i, j in enumerate(best))
@@ -156,8 +188,10 @@ class MarkovChain(_Walks):
         P = np.asarray(transitions, dtype=float)
         if P.ndim != 2 or P.shape[0] != P.shape[1] or np.any(P < 0) or not np.allclose(P.sum(axis=1), 1):
             raise ParameterError("transitions must be a square matrix of non-negative rows summing to 1")
-        occupancy = np.ones(P.shape[0]) if occupancy is None else np.asarray(occupancy, dtype=float)
-        return cls(P.shape[0])._set(None, P, occupancy)
+        chain = cls(P.shape[0])
+        chain.counts_, chain.transitions_ = None, P
+        chain.occupancy_ = np.ones(P.shape[0]) if occupancy is None else np.asarray(occupancy, dtype=float)
+        return chain._moves()
 
     def dwell_times(self) -> np.ndarray:
         """Expected frames per visit, 1 / (1 - p_ii) (inf for a state never left)."""
@@ -182,10 +216,6 @@ class MarkovChain(_Walks):
         k = seen[state]
         return ProbablePath(start, tuple(order[:k]), tuple(order[k:]))
 
-    def path_from(self, state: int) -> ProbablePath:
-        """The argmax walk from one cluster (:meth:`highest_probability_path`)."""
-        return self.highest_probability_path(state)
-
     def paths(self, starts=None) -> list[ProbablePath]:
         """Walks from every occupied state (or from ``starts``)."""
         if starts is None:
@@ -196,15 +226,9 @@ class MarkovChain(_Walks):
         """Expected frames per visit, 1 / (1 - p_ii), of each cluster round ``cycle``."""
         return self.dwell_times()[list(cycle)]
 
-    def cycle_order(self, cycle) -> np.ndarray:
-        """A permutation of the states: the cycle in order, then every other state by id.
-        Reorders the transition matrix so the cycle shows as a band beside the diagonal."""
-        first = list(dict.fromkeys(int(s) for s in cycle))  # an order-2 cycle may pass a cluster twice
-        return np.array(first + [s for s in range(self.n_states) if s not in set(first)], dtype=int)
-
     def sample(self, n_frames: int, start: int, random_state: int = 0) -> np.ndarray:
-        """A random label sequence from the chain; dwell times are geometric with mean
-        1 / (1 - p_ii), as in the training data."""
+        """A random label sequence, frame by frame from p_ij; dwell times are geometric with
+        mean 1 / (1 - p_ii), as in the training data."""
         check_range("n_frames", n_frames, 1, integer=True)
         check_range("start", start, 0, self.n_states - 1, integer=True)
         rng = np.random.default_rng(random_state)
@@ -217,7 +241,7 @@ class MarkovChain(_Walks):
         return out
 
 
-class SecondOrderChain(_Walks):
+class SecondOrderChain(Chain):
     """An order-2 chain over the jumps between clusters: beyond the paper, which defines
     order-n Markov processes (section 3.4) but uses order 1.
 
@@ -233,33 +257,25 @@ class SecondOrderChain(_Walks):
     standing start and the steady walk, say) then gets the right dwell in each.
 
     Its walks start from every observed jump (a, b), the start being b; the walk from a
-    cluster (:meth:`path_from`) starts from the jump into it seen most often.
+    cluster (:meth:`highest_probability_path`) starts from the jump into it seen most often.
 
-    Attributes: ``counts_``, a dict {(a, b): {c: count}} of observed jumps a -> b -> c;
-    ``entries_``, a dict {(a, b): count} of the jumps a -> b; ``dwell_``, a dict {(a, b): mean
-    frames in b after entering it from a}; ``dead_ends_``, the clusters where a walk stops.
+    Attributes: those of :class:`Chain`; ``triples_``, a dict {(a, b): {c: count}} of observed
+    jumps a -> b -> c; ``entries_``, a dict {(a, b): count} of the jumps a -> b; ``dwell_``, a dict
+    {(a, b): mean frames in b after entering it from a}.
     """
 
-    def __init__(self, n_states: int):
-        self.n_states = n_states
-
     def fit(self, sequences) -> "SecondOrderChain":
-        check_range("n_states", self.n_states, 1, integer=True)
-        if isinstance(sequences, np.ndarray) and sequences.ndim == 1:
-            sequences = [sequences]
-        counts: dict = {}
-        entries: dict = {}
-        frames: dict = {}
-        for s in sequences:
+        triples, entries, frames = {}, {}, {}
+        for s in self._fit_frames(sequences):
             j, length = runs(s)
             for a, b in zip(j[:-1], j[1:]):
                 entries[(int(a), int(b))] = entries.get((int(a), int(b)), 0) + 1
             for a, b, c in zip(j[:-2], j[1:-1], j[2:]):
-                row = counts.setdefault((int(a), int(b)), {})
+                row = triples.setdefault((int(a), int(b)), {})
                 row[int(c)] = row.get(int(c), 0) + 1
             for i in range(1, len(j) - 1):
                 frames.setdefault((int(j[i - 1]), int(j[i])), []).append(int(length[i]))
-        self.counts_ = counts
+        self.triples_ = triples
         self.entries_ = entries
         self.dwell_ = {pair: float(np.mean(v)) for pair, v in frames.items()}
         self.dead_ends_ = tuple(sorted({p.dead_end for p in self.paths() if p.dead_end is not None}))
@@ -271,12 +287,12 @@ class SecondOrderChain(_Walks):
 
     def next_state(self, a: int, b: int) -> int | None:
         """The most frequent c after (a, b) (ties: lowest c), or None if (a, b) was never left."""
-        row = self.counts_.get((a, b))
+        row = self.triples_.get((a, b))
         if not row:
             return None
         return max(sorted(row), key=lambda c: row[c])
 
-    def highest_probability_path(self, a: int, b: int) -> ProbablePath:
+    def _walk(self, a: int, b: int) -> ProbablePath:
         """The argmax walk from the jump a -> b, as clusters; its cycle may visit a cluster
         twice (once per branch through a crossing)."""
         seen, order = {}, []
@@ -293,28 +309,57 @@ class SecondOrderChain(_Walks):
 
     def paths(self) -> list[ProbablePath]:
         """Walks from every observed jump a -> b (its start is b), in the order of the jumps."""
-        return [self.highest_probability_path(a, b) for a, b in sorted(self.entries_)]
+        return [self._walk(a, b) for a, b in sorted(self.entries_)]
 
-    def path_from(self, state: int) -> ProbablePath:
-        """The walk from ``state``, entered by the jump into it seen most often (ties: from the
+    def _entry(self, state: int):
+        """The cluster ``state`` is most often entered from (ties: the lowest), or None if never."""
+        into = [(n, a) for (a, b), n in self.entries_.items() if b == state]
+        return min(into, key=lambda x: (-x[0], x[1]))[1] if into else None
+
+    def highest_probability_path(self, start: int) -> ProbablePath:
+        """The walk from ``start``, entered by the jump into it seen most often (ties: from the
         lowest cluster); a cluster never jumped into (a sequence's first) starts from its most
         frequent jump out; one never left is a dead end."""
-        into = [(n, a) for (a, b), n in self.entries_.items() if b == state]
-        if into:
-            a = min(into, key=lambda x: (-x[0], x[1]))[1]
-            return self.highest_probability_path(a, state)
-        out = [(n, c) for (b, c), n in self.entries_.items() if b == state]
+        check_range("start", start, 0, self.n_states - 1, integer=True)
+        a = self._entry(start)
+        if a is not None:
+            return self._walk(a, start)
+        out = [(n, c) for (b, c), n in self.entries_.items() if b == start]
         if not out:
-            return ProbablePath(state, (state,), (), dead_end=state)
-        p = self.highest_probability_path(state, min(out, key=lambda x: (-x[0], x[1]))[1])
-        return ProbablePath(state, (state,) + p.transient, p.cycle, p.dead_end)
+            return ProbablePath(start, (start,), (), dead_end=start)
+        p = self._walk(start, min(out, key=lambda x: (-x[0], x[1]))[1])
+        return ProbablePath(start, (start,) + p.transient, p.cycle, p.dead_end)
+
+    def sample(self, n_frames: int, start: int, random_state: int = 0) -> np.ndarray:
+        """A random label sequence: each next cluster drawn from the jumps seen after the last
+        two (``start`` entered the way it is most often), each visit's frames geometric with the
+        mean of its context (the first-order mean 1 / (1 - p_bb) where the context was never
+        timed); from a jump never left the cluster is held to the end."""
+        check_range("n_frames", n_frames, 1, integer=True)
+        check_range("start", start, 0, self.n_states - 1, integer=True)
+        rng = np.random.default_rng(random_state)
+        stay = np.diag(self.transitions_)
+        out, a, b = [], self._entry(start), start
+        while len(out) < n_frames:
+            mean = self.dwell_.get((a, b)) or (1.0 / (1.0 - stay[b]) if stay[b] < 1 else float(n_frames))
+            out += [b] * int(rng.geometric(min(1.0, 1.0 / mean)))
+            # a cluster never entered (a sequence's first) goes on as its jumps out went
+            after = self.triples_.get((a, b)) if a is not None else {c: n for (x, c), n in self.entries_.items()
+                                                                         if x == b}
+            if not after:
+                break
+            clusters = sorted(after)
+            weights = np.array([after[c] for c in clusters], dtype=float)
+            a, b = b, clusters[int(rng.choice(len(clusters), p=weights / weights.sum()))]
+        out += [b] * (n_frames - len(out))
+        return np.array(out[:n_frames], dtype=int)
 
 
-#: The chains by order: the paper's and the one beyond it, with one interface (module docstring).
+#: The chains by order: the paper's and the one beyond it, with one interface (:class:`Chain`).
 CHAINS = {1: MarkovChain, 2: SecondOrderChain}
 
 
-def chain_of_order(order: int, n_states: int):
+def chain_of_order(order: int, n_states: int) -> Chain:
     """An unfitted chain of ``order`` (1 or 2) over ``n_states`` clusters."""
     if order not in CHAINS or isinstance(order, bool):
         raise ParameterError(f"order must be one of {', '.join(map(str, CHAINS))}; got {order!r}")

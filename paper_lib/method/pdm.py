@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import paper
 from ..errors import ParameterError
 from .._validation import as_data_matrix, check_range
 
@@ -44,7 +45,7 @@ class LinearPDM:
     n_modes_ : t.
     """
 
-    def __init__(self, variance_kept: float = 0.95, bound: float = 3.0):
+    def __init__(self, variance_kept: float = 0.95, bound: float = paper.BOUND):
         self.variance_kept = variance_kept
         self.bound = bound
 

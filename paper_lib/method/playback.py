@@ -1,12 +1,12 @@
 """Playback: step 8 (section 3.4, Figs. 10-11).
 
 The patch means along the highest-probability cycle are the key frames
-(:meth:`MotionModel.key_frames <paper_lib.method.model.MotionModel.key_frames>`). Linear
+(:meth:`ModelAtK.key_frames <paper_lib.method.at_k.ModelAtK.key_frames>`). Linear
 interpolation between consecutive key frames smooths the animation but bends the body
 slightly (a straight line between two poses is not a pose); projecting each interpolated
-frame to the closest allowable shape of the CSSPDM reduces that. Two deformity measures
-say by how much: the bone-length error against the skeleton, and the distance from the
-frame to the nearest patch.
+frame to the closest allowable shape of the CSSPDM reduces that (:func:`synthesize`). Two
+deformity measures say by how much: the bone-length error against the skeleton, and the
+distance from the frame to the nearest patch.
 """
 
 from __future__ import annotations
@@ -14,9 +14,11 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import ParameterError
-from .._validation import as_data_matrix
+from .._validation import as_data_matrix, check_range
+from .markov import runs
 
 CURVES = ("linear", "cubic")
+SYNTHESIS_MODES = ("cycle", "sample")
 
 
 def through_keys(keys, durations, times, closed: bool = True, curve: str = "linear") -> np.ndarray:
@@ -57,3 +59,85 @@ def bone_length_error(poses, parents, lengths) -> np.ndarray:
     child = np.flatnonzero((parents >= 0) & (np.asarray(lengths) > 0))
     got = np.linalg.norm(poses[:, child] - poses[:, parents[child]], axis=2)
     return (np.abs(got - lengths[child]) / lengths[child]).mean(axis=1)
+
+
+def sample_labels(model, n_frames: int, random_state: int = 0) -> np.ndarray:
+    """A label sequence sampled from a model's chain (of its order), starting on the cycle's
+    first state (or, when the chain has no cycle, on its most occupied state)."""
+    start = model.cycle_[0] if model.cycle_ else int(np.argmax(model.occupancy_))
+    return model.chain_.sample(n_frames, start=start, random_state=random_state)
+
+
+def synthesize(model, n_frames: int | None = None, mode: str = "cycle", curve: str = "linear", project: bool = True,
+               random_state: int = 0, variation: bool = False) -> np.ndarray:
+    """New motion from a model (:class:`~paper_lib.method.at_k.ModelAtK`) as reduced coordinates
+    (n_frames, t); ``model.poses`` turns it into joints.
+
+    ``mode="cycle"``: the highest-probability cycle, key frames held for their dwell times,
+    repeated (by default one pass: the cycle's period, rounded); ``mode="sample"``: a label
+    sequence sampled from the chain (:func:`sample_labels`), the visited patch means held for
+    the sampled durations. ``curve``: straight lines between key frames (the paper's playback)
+    or a cubic spline (see :func:`through_keys`). ``project``: move each frame to its closest
+    allowable shape (section 3.4).
+
+    ``variation`` (sample mode): each visit to a patch draws its key shape from the patch's own
+    modes, mean + sum_i z_i sqrt(lambda_i) phi_i with z_i ~ N(0, 1) clipped to the +-bound box
+    (the paper: the model "represents statistically how the models can deform from this mean
+    trajectory"). One draw per visit, joined by the same curve as the means, so the variation
+    changes smoothly and never flickers. The cycle mode needs a cycle and a periodic motion; the
+    sample mode works on any model."""
+    if mode not in SYNTHESIS_MODES:
+        raise ParameterError(f"mode must be one of {', '.join(SYNTHESIS_MODES)}; got {mode!r}")
+    if curve not in CURVES:
+        raise ParameterError(f"curve must be one of {', '.join(CURVES)}; got {curve!r}")
+    if mode == "cycle":
+        _require_cycle(model)
+    if variation and mode != "sample":
+        raise ParameterError("variation needs mode='sample' (the cycle replays the patch means)")
+    if n_frames is None and not np.isfinite(model.cycle_period_frames_):
+        raise ParameterError("n_frames is needed: the model has no cycle period to default to")
+    n = int(round(model.cycle_period_frames_)) if n_frames is None else n_frames
+    check_range("n_frames", n, 1, integer=True)
+    times = np.arange(n)
+    if mode == "cycle":
+        B = through_keys(model.key_frames(), model.cycle_dwell_times(), times, closed=True, curve=curve)
+    else:
+        visited, frames = runs(sample_labels(model, n, random_state))
+        keys = model.patch_means_[visited]
+        if variation:
+            keys = keys + _patch_variation(model, visited, random_state)
+        B = through_keys(keys, frames, times, closed=False, curve=curve)
+    return model.closest_allowable(B)[0] if project else B
+
+
+def _patch_variation(model, visited, random_state) -> np.ndarray:
+    """One draw from each visited patch's modes: (len(visited), t) offsets from the means."""
+    rng = np.random.default_rng([random_state, 1])  # a stream of its own, apart from the labels'
+    out = np.zeros((len(visited), model.n_modes_))
+    for i, s in enumerate(visited):
+        patch = model.patches_[s]
+        z = np.clip(rng.standard_normal(len(patch.eigenvalues)), -model.bound, model.bound)
+        out[i] = (z * np.sqrt(patch.eigenvalues)) @ patch.modes
+    return out
+
+
+def _require_cycle(model):
+    if not model.cycle_:
+        raise ParameterError("the cycle mode needs a cycle, and this model's chain has none (every path "
+                             "ends in a dead end); use mode='sample'")
+    if model.data_period_frames_ is None:
+        raise ParameterError("the cycle mode needs a cyclic motion, and the training motion shows no "
+                             "period; use mode='sample'")
+
+
+def travel(model, poses, start=None) -> np.ndarray:
+    """Poses (n, J, 3) of the aligned frame moved forward at the training motion's mean
+    horizontal velocity, from ``start`` (x, z; default: where the first training motion's root
+    starts): the synthesised walk walks. Needs ``alignment="root-horizontal"``, whose poses keep
+    their height and facing and lose only the horizontal travel."""
+    if model.alignment != "root-horizontal":
+        raise ParameterError(f"travel needs alignment='root-horizontal'; this model uses {model.alignment!r}")
+    poses = np.array(poses, dtype=float)
+    x0, z0 = model.template_.positions[0, 0, [0, 2]] if start is None else start
+    shift = np.arange(len(poses))[:, None] * model.frame_time_ * model.velocity_ + [x0, 0.0, z0]
+    return poses + shift[:, None, :]

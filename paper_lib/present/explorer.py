@@ -81,9 +81,9 @@ class Explorer:
     def summary(self) -> str:
         """One line: k, the cycle and the model's period against the data's."""
         m = self.model
-        data = m.data_period_.frames if m.data_period_ is not None else None
-        period = (f"model period {m.cycle_period_frames_:.1f} frames against the data's {data} "
-                  f"({m.period_error():+.1%})" if data and m.cycle_ else "no period to compare")
+        error = m.period_error()
+        period = (f"model period {m.cycle_period_frames_:.1f} frames against the data's {m.data_period_frames_} "
+                  f"({error:+.1%})" if error is not None else "no period to compare")
         return (f"{self.trial}: {m.n_modes_} modes, natural k {self.natural_k} (tol {self.tol:g}), "
                 f"k = {m.n_clusters_}: cycle of {len(m.cycle_)} clusters {list(m.cycle_)}; {period}")
 

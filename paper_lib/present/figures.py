@@ -323,9 +323,10 @@ def fig14_parameter_sweeps(sweeps: dict):
         for j, p in enumerate(params):
             rows = by_param[p]
             x = np.arange(len(rows))
-            names = [r.setting.split("=", 1)[1] for r in rows]
+            names = [str(r.value) for r in rows]
             axes[0, j].plot(x, [r.natural_k for r in rows], "o-", color=f"C{i}", label=label)
-            axes[1, j].plot(x, [100 * r.period_error for r in rows], "o-", color=f"C{i}")
+            axes[1, j].plot(x, [np.nan if r.period_error is None else 100 * r.period_error for r in rows], "o-",
+                            color=f"C{i}")
             for ax in axes[:, j]:
                 ax.set_xticks(x, names, rotation=30, fontsize=7)
             axes[0, j].set_title(p)

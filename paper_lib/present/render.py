@@ -202,16 +202,17 @@ def render_trajectory(points, key_points=None, **options) -> np.ndarray:
     return _screenshot(trajectory_scene(points, key_points, **options))
 
 
-def patches_scene(points, patches, dims=(0, 1, 2), *, bound=3.0, size=(900, 700)):
-    """The patches of a CSSPDM in three modes of the reduced space (Figure 7 in 3D): each
-    patch the ellipsoid of +-``bound`` standard deviations of its own covariance projected
-    onto ``dims``, over the trajectory ``points`` (n, t) as a thin line."""
+def patches_scene(model, dims=(0, 1, 2), *, size=(900, 700)):
+    """A model's patches in three modes of the reduced space (Figure 7 in 3D): each patch the
+    ellipsoid of +-``model.bound`` standard deviations of its own covariance projected onto
+    ``dims``, over the training trajectory as a thin line."""
     pv = _pyvista()
     dims = list(dims)
-    path = np.asarray(points, dtype=float)[:, dims]
+    bound = model.bound
+    path = np.asarray(model.reduced_, dtype=float)[:, dims]
     plotter = trajectory_scene(path, size=size, radius=np.ptp(path, axis=0).max() / 400)
-    colours = _colours(len(patches))
-    for patch, colour in zip(patches, colours):
+    colours = _colours(len(model.patches_))
+    for patch, colour in zip(model.patches_, colours):
         cov = (patch.modes.T * patch.eigenvalues) @ patch.modes
         values, vectors = np.linalg.eigh(cov[np.ix_(dims, dims)])
         radii = bound * np.sqrt(np.clip(values, 0.0, None))

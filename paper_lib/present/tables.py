@@ -22,7 +22,8 @@ def table(rows, headers=("item", "paper", "ours", "why they differ")) -> str:
 
 
 def fmt(x, spec):
-    return format(x, spec) if np.isfinite(x) else "n/a"
+    """``x`` formatted, or "n/a" for a value that is not there (None or not finite)."""
+    return format(x, spec) if x is not None and np.isfinite(x) else "n/a"
 
 
 def outcomes_table(rows) -> str:

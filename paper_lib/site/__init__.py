@@ -36,7 +36,7 @@ def _trajectory(model):
 
 
 def _patches(model):
-    return render.patches_scene(model.reduced_, model.patches_)
+    return render.patches_scene(model)
 
 
 def _cycle(model):

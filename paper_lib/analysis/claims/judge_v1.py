@@ -167,7 +167,7 @@ def period_at(model, sweep: m.KSweep, k: int) -> Claim:
     stays = (f"within {PERIOD_TOLERANCE:.0%} from k = {enter} on" if enter is not None else
              f"not within {PERIOD_TOLERANCE:.0%} at the sweep's end (k = {sweep.ks[-1]})")
     return Claim("4", statement("4"), "equal", f"period error {e:+.1%} at k = {k}; {stays}", verdict,
-                 {"period error": _r(e), "k_enter": enter, "data period (frames)": int(model.data_period_.frames)})
+                 {"period error": _r(e), "k_enter": enter, "data period (frames)": model.data_period_frames_})
 
 
 @claim("5a")

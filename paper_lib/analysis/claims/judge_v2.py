@@ -76,7 +76,7 @@ def period_at(model, sweep: m.KSweep, k: int) -> Claim:
     """Claim 4 (v2): the model's period within 10% of the data's at k."""
     m.require_period(model)
     e = m.period_error_at(sweep, k)
-    at = model.with_clusters(k)
+    at = model.space_.at(k, **model.settings)
     once = len(set(at.cycle_)) == len(at.cycle_)
     enter = m.k_enter(sweep)
     verdict = HOLDS if abs(e) <= PERIOD_TOLERANCE else FAILS
@@ -85,7 +85,7 @@ def period_at(model, sweep: m.KSweep, k: int) -> Claim:
                  f"{'once' if once else 'more than once'}", verdict,
                  {"period error": _r(e), "passes each cluster once": once,
                   "within the tolerance from k (to the sweep's end)": enter, "sweep ends at k": int(sweep.ks[-1]),
-                  "data period (frames)": int(model.data_period_.frames)})
+                  "data period (frames)": model.data_period_frames_})
 
 
 @claim("5b")

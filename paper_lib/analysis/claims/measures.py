@@ -28,7 +28,7 @@ NO_PERIOD = "the training motion shows no period"
 
 def require_period(model, cycle: bool = False):
     """Raise NotTestable when the motion has no period (or, with ``cycle``, the chain no cycle)."""
-    if model.data_period_ is None:
+    if model.data_period_frames_ is None:
         raise NotTestable(NO_PERIOD)
     if cycle and not model.cycle_:
         raise NotTestable("the chain has no cycle")
@@ -116,18 +116,18 @@ class ChainCycle:
     states: tuple[int, ...]
     starts: tuple[int, ...]
     period_frames: float
-    period_ratio: float  # to the data period (NaN without one)
+    period_ratio: float | None  # to the data period (None without one)
 
     @property
     def covers_stride(self) -> bool:
-        return bool(np.isfinite(self.period_ratio) and self.period_ratio >= STRIDE_FRACTION)
+        return self.period_ratio is not None and bool(self.period_ratio >= STRIDE_FRACTION)
 
 
 def chain_cycles(model) -> tuple[ChainCycle, ...]:
     """Every cycle the model's chain walks end on, most starts first (ties: the longer), so
     that the first is the one the model plays (``cycle_``)."""
-    data = model.data_period_.frames if model.data_period_ is not None else float("nan")
-    out = [ChainCycle(c, tuple(sorted(s)), model.cycle_period(c), model.cycle_period(c) / data)
+    data = model.data_period_frames_
+    out = [ChainCycle(c, tuple(sorted(s)), model.cycle_period(c), None if data is None else model.cycle_period(c) / data)
            for c, s in model.cycles().items()]
     return tuple(sorted(out, key=lambda c: (-len(c.starts), -len(c.states), c.states)))
 
@@ -211,8 +211,9 @@ def sweep_range(model) -> range:
 def k_sweep(model, ks=None) -> KSweep:
     """The model at every k of ``ks`` (default :func:`sweep_range`), on its shape space."""
     ks = list(sweep_range(model) if ks is None else ks)
-    at = [model.with_clusters(k) for k in ks]
-    return KSweep(np.array(ks), np.array([m.period_error() if m.cycle_ else float("nan") for m in at], dtype=float),
+    at = [model.space_.at(k, **model.settings) for k in ks]
+    errors = [m.period_error() for m in at]  # None: no cycle (NaN in the sweep's array)
+    return KSweep(np.array(ks), np.array([np.nan if e is None else e for e in errors]),
                   np.array([key_frame_spacing(m) for m in at]), np.array([len(m.cycle_) for m in at]))
 
 
@@ -229,7 +230,7 @@ def k_enter(sweep: KSweep, tolerance: float = PERIOD_TOLERANCE):
 def strides(model) -> float:
     """How many of its own periods the training set holds (every sequence's frames)."""
     require_period(model)
-    return model.n_frames_ / model.data_period_.frames
+    return model.n_frames_ / model.data_period_frames_
 
 
 def require_strides_for_multiples(model):
@@ -256,7 +257,7 @@ def period_error_at(sweep: KSweep, k: int) -> float:
 def _steady_phases(model):
     """(frame indices into the training frames, their phase in [0, 1)) of every frame from
     each sequence's gait onset on, phase 0 at the onset, one data period per stride."""
-    P = model.data_period_.frames
+    P = model.data_period_frames_
     idx, phase, start = [], [], 0
     for s, n in enumerate(model.sequence_lengths_):
         onset = min(model.gait_onset(s), n - 1)
@@ -273,7 +274,7 @@ def phase_matched_error(model, *played) -> list[float]:
     phase is set by its key frames: the circular mean, over the key frames, of (mean phase of
     the cluster's captured frames - the key frame's time in the cycle); one stride and one phase
     for every B given (with and without projection, say)."""
-    P = model.data_period_.frames
+    P = model.data_period_frames_
     idx, phase = _steady_phases(model)
     labels = model.labels_[idx]
     knots = np.concatenate([[0.0], np.cumsum(model.cycle_dwell_times())])[:-1] / model.cycle_period_frames_

@@ -62,15 +62,6 @@ class Judgement:
         return self.claims[version][number][k_name]
 
 
-def _space_like(model, **changes):
-    """A shape space of the model's motions with some parameters changed, fitted, its cost
-    curve only to k = 3 (the shortest): a model at a larger k then fits its own k-means, the
-    same fit as a cost curve's at that k, so only the k judged are fitted."""
-    from ...method.space import ShapeSpace
-
-    return ShapeSpace(**{**model.space_.get_params(), "fps": None, "k_max": 3, **changes}).fit(model.motions_)
-
-
 def _not_for(kind):
     raise m.NotTestable("the kind of motion is not known: the paper states it for the walk" if kind is None else
                         "the paper states it for the walk")
@@ -86,18 +77,20 @@ def judge(model, kind: str | None) -> Judgement:
     @functools.cache
     def space(name):
         """Claim 7's (a PDM keeping 99%) and claim 2a's diagnostic (30 fps) shape spaces, fitted when first asked."""
+        # its cost curve only to k = 3 (the shortest): a model at a larger k then fits its own
+        # k-means, the same fit as a cost curve's at that k, so only the k judged are fitted
         if name == "deforming":
-            return _space_like(model, variance_kept=DEFORMITY_VARIANCE)
+            return model.space_.refit(variance_kept=DEFORMITY_VARIANCE, k_max=3)
         frames = int(model.n_frames_ * model.frame_time_ * DIAGNOSTIC_FPS)
         if frames < largest:
             raise m.NotTestable(f"{frames} frames at {DIAGNOSTIC_FPS:g} fps, fewer than k = {largest}")
-        return _space_like(model, fps=DIAGNOSTIC_FPS)
+        return model.space_.refit(fps=DIAGNOSTIC_FPS, k_max=3)
 
     def at(k, other=None):
         if k not in sweep.ks:
             raise m.NotTestable(f"k = {k} is outside the sweep (k = {sweep.ks[0]}..{sweep.ks[-1]}: k_max and the "
                                 f"{model.n_frames_} frames allow no more)")
-        return model.with_clusters(k) if other is None else space(other).at(k)
+        return model.space_.at(k, **model.settings) if other is None else space(other).at(k)
 
     def deforming(k):
         m.require_period(model, cycle=True)  # before fitting a space claim 7 could not use
@@ -147,7 +140,7 @@ def _not_for_kind(number):
 def _fit_and_judge(motions, kind, params, seed) -> Judgement:
     from ...method import MotionModel
 
-    return judge(MotionModel(**{**JUDGED, **params, "random_state": seed}).fit(motions), kind)
+    return judge(MotionModel(**{**JUDGED, **params, "random_state": seed}).fit(motions).model_, kind)
 
 
 def judge_seeds(sets, seeds=SEEDS, n_jobs=None, **params) -> list[list[Judgement]]:
