@@ -201,3 +201,38 @@ def key_frames_against_centres(model) -> float:
         return float("nan")
     means, centres = model.poses(model.key_frames()), model.poses(model.fuzzy_centres_[cycle])
     return float(np.linalg.norm(means - centres, axis=2).mean() / body_height(model))
+
+
+# --- the designs of notebook 09's figures --------------------------------------------------------
+
+#: Figure 13: a pose every this many frames (a tenth of a second at 120 fps), this many poses.
+SIDE_BY_SIDE_STEP, SIDE_BY_SIDE_POSES = 12, 11
+#: The animation: this many of the data's periods, drawn at this many frames a second.
+ANIMATION_PERIODS, ANIMATION_FPS = 2, 20.0
+#: The BVH round trip: seconds of synthesised walk; Figure 16 draws a pose every this many seconds.
+ROUND_TRIP_SECONDS, TRAVEL_POSE_SECONDS = 4.0, 0.4
+
+
+def side_by_side(name: str, model) -> tuple[np.ndarray, np.ndarray]:
+    """Figure 13's poses: the data set's captured walk from its gait onset and the model's
+    synthesised cycle, one pose every :data:`SIDE_BY_SIDE_STEP` frames."""
+    from . import study
+
+    n = SIDE_BY_SIDE_STEP * SIDE_BY_SIDE_POSES
+    return (study.steady_poses(name, n)[::SIDE_BY_SIDE_STEP],
+            model.poses(model.synthesize(n))[::SIDE_BY_SIDE_STEP])
+
+
+def animation_poses(name: str, model) -> list[np.ndarray]:
+    """The animation's two rows, captured and synthesised, over :data:`ANIMATION_PERIODS` of the
+    data's periods at :data:`ANIMATION_FPS` frames a second."""
+    from . import study
+
+    frames = ANIMATION_PERIODS * model.data_period_frames_
+    every = max(1, int(round(1.0 / (ANIMATION_FPS * model.frame_time_))))
+    return [study.steady_poses(name, frames)[::every], model.poses(model.synthesize(frames))[::every]]
+
+
+def travel_poses(motion) -> np.ndarray:
+    """Figure 16's poses of a motion read back: one every :data:`TRAVEL_POSE_SECONDS`."""
+    return motion.positions[::max(1, int(round(TRAVEL_POSE_SECONDS / motion.frame_time)))]

@@ -23,11 +23,10 @@ from .claims.protocol import AMENDMENTS, DEFORMITY_VARIANCE, RUN_MODELS
 
 #: The k names of the matrix, in order (runs are also judged at Figure 10's k).
 K_NAMES = ("paper_k", "natural_k")
-#: The matrix's columns per version: every claim judged per model.
-CLAIMS = {"v1": ("1a", "2a", "3", "4", "5a", "5b", "6", "7"),
-          "v2": ("1a", "2a", "3a", "3b", "4", "5a", "5b", "6a", "6b", "7a", "7b")}
-#: Where a v1 claim went in v2.
-V2_OF = {"3": ("3a", "3b"), "6": ("6a", "6b"), "7": ("7a", "7b")}
+#: The matrix's columns per version: every claim judged per model, from the protocol.
+CLAIMS = {version: claims.per_model(version) for version in claims.VERSIONS}
+#: Where a v1 claim went in v2: itself, or its parts.
+V2_OF = {c: claims.successors(c, "v1", "v2") for c in CLAIMS["v1"]}
 
 
 def protocol_sets() -> dict:
@@ -74,14 +73,15 @@ class Matrix:
         def combine(per_seed):
             return (*claims.unanimous(per_seed), per_seed[0])
 
-        out = {"1b": {"natural_k": combine([claims.walk_needs_more(
+        needs_more, darker = (claims.verdict_of(c, version).judge for c in ("1b", "2b"))
+        out = {"1b": {"natural_k": combine([needs_more(
             {s: self.judged[s][i].k["natural_k"] for s in walks},
             {s: self.judged[s][i].k["natural_k"] for s in runs}) for i in range(len(self.seeds))])}, "2b": {}}
         for name in K_NAMES:
             def mean_pii(s, i):
                 return self.judged[s][i].claim("2a", name, version).figures.get("mean p_ii")
 
-            out["2b"][name] = combine([claims.walk_darker(
+            out["2b"][name] = combine([darker(
                 {s: mean_pii(s, i) for s in walks if mean_pii(s, i) is not None},
                 {s: mean_pii(s, i) for s in runs if mean_pii(s, i) is not None}) for i in range(len(self.seeds))])
         return out
@@ -193,8 +193,9 @@ def deformity_by_patch_variance(matrix: Matrix, values=(1.0, 0.9, 0.5), seed: in
     for s in matrix.headline_sets("v2"):
         k = matrix.judged[s][matrix.seeds.index(seed)].k["paper_k"]
         space = study.space(s, random_state=seed, variance_kept=DEFORMITY_VARIANCE, k_max=3)  # as claim 7's
-        out[s] = {v: (claims.judge_v2.deformity(space.at(k, patch_variance_kept=v)),
-                      claims.judge_v2.projection(space.at(k, patch_variance_kept=v))) for v in values}
+        deformity, projection = (claims.verdict_of(c, "v2").judge for c in ("7a", "7b"))
+        out[s] = {v: (deformity(space.at(k, patch_variance_kept=v)), projection(space.at(k, patch_variance_kept=v)))
+                  for v in values}
     return out
 
 
@@ -204,7 +205,8 @@ def projection_by_patch_variance(matrix: Matrix, values=(1.0, 0.9, 0.5), seed: i
         m = headline_model(s, "7", seed, "v1")
         return m.space_.at(m.n_clusters_, **{**m.settings, "patch_variance_kept": v})
 
-    return {s: {v: claims.projection(at(s, v)) for v in values} for s in matrix.headline_sets("v1")}
+    projection = claims.verdict_of("7", "v1").judge
+    return {s: {v: projection(at(s, v)) for v in values} for s in matrix.headline_sets("v1")}
 
 
 def several_cycles(matrix: Matrix, k_name: str, version: str = claims.CURRENT) -> dict:

@@ -234,6 +234,17 @@ class ShapeSpace:
         """The reduced training frames, one array per training sequence."""
         return self.training_.split(self.reduced_)
 
+    def sequence_periods(self) -> list[int | None]:
+        """Each training sequence's own period in frames, measured as the data's period is (None
+        where a sequence shows none)."""
+        out = []
+        for b in self.reduced_sequences():
+            try:
+                out.append(int(data_period(b, min_period=min_period_frames(self.frame_time_)).frames))
+            except ParameterError:
+                out.append(None)
+        return out
+
     def gait_onset(self, sequence: int = 0) -> int:
         """First frame of steady gait in a training sequence (see :func:`~paper_lib.method.periods.gait_onset`)."""
         return gait_onset(self.motions_[sequence])

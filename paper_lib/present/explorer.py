@@ -23,6 +23,7 @@ from html import escape
 import matplotlib.pyplot as plt
 import numpy as np
 
+from ..analysis.sensitivity import TOLERANCES
 from ..data import load_trial, registry
 from ..errors import ParameterError
 from ..method.clustering import natural_k
@@ -32,7 +33,6 @@ from . import render
 from .figures import draw_patches, stick_figures, styled
 
 VARIANCES = (0.8, 0.9, 0.95, 0.99)
-TOLERANCES = (0.02, 0.01, 0.005, 0.002, 0.001)
 SUMMARY_CLASS = "paper-lib-explorer-summary"  # the browser test reads this text
 PANEL_CLASS = "paper-lib-explorer-3d"  # and looks for the 3D panel's canvas here
 

@@ -186,7 +186,7 @@ def fig07_constraints(models: dict):
 
 
 @styled
-def fig01_csspdm(model, n_patches=6, title=""):
+def fig01_csspdm(model, n_patches=7, title=""):
     """Figure 1: the learnt CSSPDM: patch means with +-3 sqrt(lambda_1) along the first local
     mode ghosted behind them, for patches taken in order round the cycle."""
     cycle = list(model.cycle_) or list(range(model.n_clusters_))

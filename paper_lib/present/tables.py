@@ -58,8 +58,6 @@ def amendments_table(amendments) -> str:
                  ("", "claim", "v1", "v2", "the paper", "why"))
 
 
-SHORT = {"holds": "holds", "partly": "partly", "does not hold": "not", "unstable": "unstable",
-         "not testable": "not testable"}
 
 
 def _set_label(matrix, name) -> str:

@@ -1,33 +1,49 @@
-"""The paper's claims 1-7 as tests on fitted models, by one written protocol, in four parts:
+"""The paper's claims 1-7 as tests on fitted models, by one written protocol, in five parts:
 
 * :mod:`.protocol`: the protocol itself, data only: per claim the measure, the threshold and
-  the k it is headlined at, in two versions (:data:`~.protocol.PROTOCOL_V1`,
-  :data:`~.protocol.PROTOCOL_V2` and the :data:`~.protocol.AMENDMENTS` between them), the
-  thresholds as named constants;
+  the k it is headlined at, in every version (:data:`~.protocol.VERSIONS`, the amendments
+  between them, :data:`~.protocol.CURRENT`), the thresholds as named constants;
 * :mod:`.measures`: what is measured on a model for each claim; a measure the data cannot
   support raises :class:`~.measures.NotTestable`;
-* :mod:`.judge_v1` (v1) and :mod:`.judge_v2` (the amended claims): one verdict function per
-  claim, applying the thresholds to the measures;
-* :mod:`.run`: every claim at each k, over several k-means seeds, in worker processes, and
-  as JSON.
+* :mod:`.core`: the judged :class:`~.core.Claim`, the registry of verdict functions under
+  (version, claim id), and the helpers every version shares;
+* :mod:`.v1` and :mod:`.v2`: one verdict function per claim of each version (v2's unchanged
+  claims are v1's), applying its thresholds to the measures;
+* :mod:`.run`: every claim at each k, over several k-means seeds, on every core, and as JSON.
 
-The names notebooks and the command line use are importable from here.
+The flat names here are the current version's verdicts (``claims.period_multiples`` is
+:data:`~.protocol.CURRENT`'s claim 5b); an earlier version's are
+``claims.verdict_of("5b", "v1").judge``.
 """
 
-from . import judge_v2, protocol
-from .judge_v1 import (Claim, dominance, guarded, natural_k_of, not_testable, period_at, period_multiples, projection,
-                    self_starting, uneven_spacing, walk_cycle, walk_darker, walk_needs_more)
+from . import v1, v2  # noqa: F401  (registers every version's verdicts)
+from . import protocol
+from .core import (Claim, Finding, REGISTRY, across_models, combine, not_testable, per_model, rounded, rule, successors,
+                   verdict_of)
 from .measures import (NotTestable, calibration, chain_cycles, elbow_strength, k_enter, k_sweep, KSweep,
                        phase_matched_error, self_transitions, startup_states)
-from .protocol import (ELBOW_RATIO, FAILS, FIXED, HEADLINE, HOLDS, KINDS, NOT_TESTABLE, ONCE, PARTLY,
-                       PERIOD_TOLERANCE, PROTOCOL, SEEDS, UNSTABLE, VERDICTS)
-from .protocol import AMENDMENTS, FIXED_V2, PROTOCOL_V1, PROTOCOL_V2
-from .run import CURRENT, JUDGED, VERSIONS, Judgement, across_seeds, judge, judge_seeds, judged_k, summary, unanimous
+from .protocol import (AMENDMENTS, CURRENT, ELBOW_RATIO, FAILS, FIXED, FIXED_V2, HOLDS, KINDS, NOT_TESTABLE, PARTLY,
+                       PERIOD_TOLERANCE, PROTOCOL, PROTOCOL_V1, PROTOCOL_V2, SEEDS, UNSTABLE, VERDICTS, VERSIONS)
+from .run import (ACROSS, DIAGNOSTIC, JUDGED, Judgement, across, across_seeds, judge, judge_seeds, judged_k, summary,
+                  unanimous)
 
-__all__ = ["Claim", "dominance", "guarded", "natural_k_of", "not_testable", "period_at", "period_multiples", "projection",
-           "self_starting", "uneven_spacing", "walk_cycle", "walk_darker", "walk_needs_more", "NotTestable",
-           "calibration", "chain_cycles", "elbow_strength", "k_enter", "k_sweep", "KSweep", "phase_matched_error",
-           "self_transitions", "startup_states", "ELBOW_RATIO", "FAILS", "FIXED", "HEADLINE", "HOLDS", "KINDS",
-           "NOT_TESTABLE", "ONCE", "PARTLY", "PERIOD_TOLERANCE", "PROTOCOL", "SEEDS", "UNSTABLE", "VERDICTS",
-           "Judgement", "across_seeds", "judge", "judge_seeds", "judged_k", "summary", "unanimous", "judge_v2",
-           "protocol", "AMENDMENTS", "FIXED_V2", "PROTOCOL_V1", "PROTOCOL_V2", "CURRENT", "JUDGED", "VERSIONS"]
+
+def __getattr__(name):
+    """A verdict of the current version by its function's name (``claims.dominance``)."""
+    for (version, _), entry in REGISTRY.items():
+        if version == CURRENT and entry.judge.__name__ == name:
+            return entry.judge
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    current = sorted(e.judge.__name__ for (v, _), e in REGISTRY.items() if v == CURRENT)
+    return sorted(list(globals()) + current)
+
+
+__all__ = ["Claim", "Finding", "REGISTRY", "across_models", "combine", "not_testable", "per_model", "rounded", "rule",
+           "successors", "verdict_of", "NotTestable", "calibration", "chain_cycles", "elbow_strength", "k_enter",
+           "k_sweep", "KSweep", "phase_matched_error", "self_transitions", "startup_states", "AMENDMENTS", "CURRENT",
+           "ELBOW_RATIO", "FAILS", "FIXED", "FIXED_V2", "HOLDS", "KINDS", "NOT_TESTABLE", "PARTLY", "PERIOD_TOLERANCE",
+           "PROTOCOL", "PROTOCOL_V1", "PROTOCOL_V2", "SEEDS", "UNSTABLE", "VERDICTS", "VERSIONS", "DIAGNOSTIC",
+           "ACROSS", "JUDGED", "Judgement", "across", "across_seeds", "judge", "judge_seeds", "judged_k", "summary", "unanimous", "protocol"]

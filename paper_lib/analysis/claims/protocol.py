@@ -282,19 +282,13 @@ AMENDMENTS = (
               "gives no frame rate"),
 )
 
-#: The current protocol, the one the model defaults and the command line judge by.
-PROTOCOL = PROTOCOL_V2
+#: Every version, by name, and the current one: the version the command line and the notebooks'
+#: headlines judge by (the flat names of :mod:`paper_lib.analysis.claims` are its verdicts).
 VERSIONS = {"v1": PROTOCOL_V1, "v2": PROTOCOL_V2}
-HEADLINE = {r.claim: r.headline for r in PROTOCOL}
-ONCE = {r.claim for r in PROTOCOL if r.once}
+CURRENT = "v2"
+PROTOCOL = VERSIONS[CURRENT]
 
 
-def headline(number: str, version: str = "v2") -> str:
+def headline(number: str, version: str = CURRENT) -> str:
     """The k name a claim is headlined at in a version."""
     return next(r.headline for r in VERSIONS[version] if r.claim == number)
-
-
-def statement(number: str) -> str:
-    """What the paper says, as the protocol words it (v2's wording, or v1's for its claims 3, 6, 7)."""
-    rule = next((r for r in PROTOCOL_V2 if r.claim == number), None) or next(r for r in PROTOCOL_V1 if r.claim == number)
-    return rule.paper

@@ -18,16 +18,15 @@ from dataclasses import dataclass
 
 from ... import paper
 from ...errors import ParameterError
-from . import judge_v1 as j
-from . import judge_v2 as j2
 from . import measures as m
-from .protocol import (DEFORMITY_VARIANCE, DIAGNOSTIC_FPS, ELBOW_K_MAX, KINDS, SEEDS, SWEEP_K_MAX, UNSTABLE,
-                       VERSIONS, headline, statement)
+from .core import Claim, not_testable, rule, verdict_of
+from .protocol import (CURRENT, DEFORMITY_VARIANCE, DIAGNOSTIC_FPS, ELBOW_K_MAX, KINDS, SEEDS,
+                       SWEEP_K_MAX, UNSTABLE, VERSIONS, headline)
 
-#: The version the command line and the model's defaults judge by.
-CURRENT = "v2"
 #: MotionModel parameters of a model judged by the protocol (claim 1a's cost curve to k = 48).
 JUDGED = {"k_max": ELBOW_K_MAX}
+#: The diagnostic of claim 2a (v2): the same verdict on the data resampled to 30 fps.
+DIAGNOSTIC = f"2a at {DIAGNOSTIC_FPS:g} fps"
 
 
 def judged_k(model, kind: str | None) -> dict:
@@ -46,10 +45,10 @@ def judged_k(model, kind: str | None) -> dict:
 @dataclass(frozen=True)
 class Judgement:
     """Every claim on one model (one seed): ``claims[version][claim][k name]`` is a
-    :class:`~.judge.Claim` (version "v1" or "v2"), ``k`` the k each name stands for,
-    ``diagnostics[name][k name]`` the diagnostics (claim 2a at 30 fps), ``sweep`` the model at
-    every k (claims 4 and 5), ``elbow`` the cost curve's elbow strength (ks, E) (claim 1a),
-    ``warnings`` the model's own diagnostics."""
+    :class:`~.core.Claim`, ``k`` the k each name stands for, ``diagnostics[name][k name]`` the
+    diagnostics (claim 2a at 30 fps), ``sweep`` the model at every k (claims 4 and 5),
+    ``elbow`` the cost curve's elbow strength (ks, E) (claim 1a), ``warnings`` the model's own
+    diagnostics."""
 
     k: dict
     claims: dict
@@ -58,83 +57,104 @@ class Judgement:
     warnings: tuple = ()
     diagnostics: dict = None
 
-    def claim(self, number: str, k_name: str, version: str = CURRENT) -> j.Claim:
+    def claim(self, number: str, k_name: str, version: str = CURRENT) -> Claim:
         return self.claims[version][number][k_name]
 
 
-def _not_for(kind):
-    raise m.NotTestable("the kind of motion is not known: the paper states it for the walk" if kind is None else
-                        "the paper states it for the walk")
+class _Given:
+    """What the verdicts of one model are given (:data:`~.core.TAKES`), each model fitted when
+    first asked: the model at a k of the sweep, the model at k on claim 7's shape space (a PDM
+    keeping 99%), on the data resampled to 30 fps, the sweep itself."""
+
+    def __init__(self, model, kind, ks):
+        self.model, self.kind = model, kind
+        self.sweep = m.k_sweep(model, range(2, min(SWEEP_K_MAX, model.n_frames_ - 1) + 1))
+        self.largest = min(max(ks.values()), model.n_frames_)
+
+    @functools.cached_property
+    def deforming_space(self):
+        # its cost curve only to k = 3 (the shortest): a model at a larger k then fits its own
+        # k-means, the same fit as a cost curve's at that k, so only the k judged are fitted
+        return self.model.space_.refit(variance_kept=DEFORMITY_VARIANCE, k_max=3)
+
+    @functools.cached_property
+    def resampled_space(self):
+        frames = int(self.model.n_frames_ * self.model.frame_time_ * DIAGNOSTIC_FPS)
+        if frames < self.largest:
+            raise m.NotTestable(f"{frames} frames at {DIAGNOSTIC_FPS:g} fps, fewer than k = {self.largest}")
+        return self.model.space_.refit(fps=DIAGNOSTIC_FPS, k_max=3)
+
+    def at(self, k):
+        if k not in self.sweep.ks:
+            raise m.NotTestable(f"k = {k} is outside the sweep (k = {self.sweep.ks[0]}..{self.sweep.ks[-1]}: k_max and "
+                                f"the {self.model.n_frames_} frames allow no more)")
+        return self.model.space_.at(k, **self.model.settings)
+
+    def deforming(self, k):
+        m.require_period(self.model, cycle=True)  # before fitting a space claim 7 could not use
+        self.at(k)
+        return self.deforming_space.at(k)
+
+    def resampled(self, k):
+        self.at(k)
+        return self.resampled_space.at(k)
+
+    def arguments(self, entry, k) -> tuple:
+        """The arguments of a registered verdict at k."""
+        if entry.walk_only and self.kind != "walk":
+            raise m.NotTestable("the kind of motion is not known: the paper states it for the walk" if self.kind is None
+                                else "the paper states it for the walk")
+        if entry.takes == "once":
+            if self.kind is None:
+                raise m.NotTestable("the kind of motion is not known (the paper's k is a run's or a walk's): pass --kind")
+            return self.model, self.kind
+        if entry.takes == "sweep":
+            return self.model, self.sweep, k
+        return (getattr(self, entry.takes)(k),)
+
+
+def _judge_one(version: str, claim: str, given: _Given, k, model_of=None) -> Claim:
+    """One registered verdict at k ("not testable" when what it is given cannot be had)."""
+    entry = verdict_of(claim, version)
+    try:
+        arguments = (model_of(k),) if model_of else given.arguments(entry, k)
+    except m.NotTestable as exc:
+        return not_testable(claim, rule(version, claim).paper, str(exc))
+    return entry.judge(*arguments)
 
 
 def judge(model, kind: str | None) -> Judgement:
-    """Claims 1a and 2a-7 of both versions on one fitted model (one seed), at every k of
-    :func:`judged_k`. One sweep over k (k <= 40) serves claims 4 and 5."""
+    """Every claim of every version that is judged per model, on one fitted model (one seed),
+    at every k of :func:`judged_k`, as each version's protocol lists them; a claim judged once
+    (claim 1a: about the natural k itself) once. One sweep over k (k <= 40) serves claims 4
+    and 5."""
     ks = judged_k(model, kind)
-    sweep = m.k_sweep(model, range(2, min(SWEEP_K_MAX, model.n_frames_ - 1) + 1))
-    largest = min(max(ks.values()), model.n_frames_)
-
-    @functools.cache
-    def space(name):
-        """Claim 7's (a PDM keeping 99%) and claim 2a's diagnostic (30 fps) shape spaces, fitted when first asked."""
-        # its cost curve only to k = 3 (the shortest): a model at a larger k then fits its own
-        # k-means, the same fit as a cost curve's at that k, so only the k judged are fitted
-        if name == "deforming":
-            return model.space_.refit(variance_kept=DEFORMITY_VARIANCE, k_max=3)
-        frames = int(model.n_frames_ * model.frame_time_ * DIAGNOSTIC_FPS)
-        if frames < largest:
-            raise m.NotTestable(f"{frames} frames at {DIAGNOSTIC_FPS:g} fps, fewer than k = {largest}")
-        return model.space_.refit(fps=DIAGNOSTIC_FPS, k_max=3)
-
-    def at(k, other=None):
-        if k not in sweep.ks:
-            raise m.NotTestable(f"k = {k} is outside the sweep (k = {sweep.ks[0]}..{sweep.ks[-1]}: k_max and the "
-                                f"{model.n_frames_} frames allow no more)")
-        return model.space_.at(k, **model.settings) if other is None else space(other).at(k)
-
-    def deforming(k):
-        m.require_period(model, cycle=True)  # before fitting a space claim 7 could not use
-        return at(k, "deforming")
-
-    walk = kind == "walk"
-    per_k = {
-        "v1": {
-            "2a": lambda k: j.dominance(at(k)),
-            "3": lambda k: j.self_starting(at(k)),
-            "4": lambda k: j.period_at(model, sweep, k),
-            "5a": lambda k: j.uneven_spacing(model, sweep, k),
-            "5b": lambda k: j.period_multiples(model, sweep, k),
-            "6": lambda k: j.walk_cycle(at(k)) if walk else _not_for(kind),
-            "7": lambda k: j.projection(at(k)),
-        },
-        "v2": {
-            "2a": lambda k: j2.dominance(at(k)),
-            "3a": lambda k: j2.settles(at(k)),
-            "3b": lambda k: j2.startup_quickly(at(k)),
-            "4": lambda k: j2.period_at(model, sweep, k),
-            "5a": lambda k: j2.uneven_spacing(model, sweep, k),
-            "5b": lambda k: j2.period_multiples(model, sweep, k),
-            "6a": lambda k: j2.cycle_share(at(k)) if walk else _not_for(kind),
-            "6b": lambda k: j2.startup_clusters(at(k)) if walk else _not_for(kind),
-            "7a": lambda k: j2.deformity(deforming(k)),
-            "7b": lambda k: j2.projection(deforming(k)),
-        },
-    }
-    once = {"v1": lambda: j.natural_k_of(model, kind) if kind else _not_for_kind("1a"),
-            "v2": lambda: j2.natural_k_of(model, kind) if kind else _not_for_kind("1a")}
+    given = _Given(model, kind, ks)
     claims = {}
-    for version, verdicts in per_k.items():
-        first = j.guarded("1a", once[version])
-        claims[version] = {"1a": {name: first for name in ks}}
-        for number, verdict in verdicts.items():
-            claims[version][number] = {name: j.guarded(number, lambda k=k, v=verdict: v(k)) for name, k in ks.items()}
-    diagnostics = {f"2a at {DIAGNOSTIC_FPS:g} fps": {name: j.guarded("2a", lambda k=k: j2.dominance(at(k, "resampled")))
-                                                    for name, k in ks.items()}}
-    return Judgement(ks, claims, sweep, m.elbow_strength(model.cost_curve_), tuple(model.warnings()), diagnostics)
+    for version, rules in VERSIONS.items():
+        claims[version] = {}
+        for r in rules:
+            if verdict_of(r.claim, version).takes == "sets":
+                continue
+            if r.once:
+                one = _judge_one(version, r.claim, given, None)
+                claims[version][r.claim] = {name: one for name in ks}
+            else:
+                claims[version][r.claim] = {name: _judge_one(version, r.claim, given, k) for name, k in ks.items()}
+    diagnostics = {DIAGNOSTIC: {name: _judge_one("v2", "2a", given, k, given.resampled) for name, k in ks.items()}}
+    return Judgement(ks, claims, given.sweep, m.elbow_strength(model.cost_curve_), tuple(model.warnings()), diagnostics)
 
 
-def _not_for_kind(number):
-    raise m.NotTestable("the kind of motion is not known (the paper's k is a run's or a walk's): pass --kind")
+#: What the claims judged across models compare, read off one fitted model: claim 1b its natural
+#: k, claim 2b its mean self-transition probability.
+ACROSS = {"1b": lambda model: int(model.natural_k_), "2b": lambda model: float(m.self_transitions(model).mean())}
+
+
+def across(claim: str, walks: dict, runs: dict, version: str = CURRENT) -> Claim:
+    """A claim judged across models (1b, 2b; :data:`ACROSS`) on fitted models: ``walks`` and
+    ``runs`` map a label to a model."""
+    value = ACROSS[claim]
+    return verdict_of(claim, version).judge({n: value(w) for n, w in walks.items()}, {n: value(r) for n, r in runs.items()})
 
 
 def _fit_and_judge(motions, kind, params, seed) -> Judgement:
@@ -159,7 +179,7 @@ def judge_seeds(sets, seeds=SEEDS, n_jobs=None, **params) -> list[list[Judgement
 
 def unanimous(per_seed) -> tuple[str, list[str]]:
     """(the seeds' common verdict, or "unstable" when they differ; each seed's verdict) of a
-    list of :class:`~.judge.Claim`, one per seed."""
+    list of :class:`~.core.Claim`, one per seed."""
     each = [c.verdict for c in per_seed]
     return (each[0] if len(set(each)) == 1 else UNSTABLE), each
 
@@ -181,13 +201,11 @@ def summary(judged: list[Judgement], version: str = CURRENT) -> list[dict]:
     for number, by_k in judged[0].claims[version].items():
         lead = headline(number, version)
         rows.append({"id": number, "number": int(number[0]), "part": number[1:] or None,
-                     "statement": statement(number), "headline": lead if lead in by_k else "natural_k",
+                     "statement": rule(version, number).paper, "headline": lead if lead in by_k else "natural_k",
                      "verdicts": {name: v for name, (v, _) in stable[number].items()},
                      "per_seed": {name: each for name, (_, each) in stable[number].items()},
-                     "figures": {name: c.ours if c.verdict != j.NOT_TESTABLE else c.figures["why not testable"]
-                                 for name, c in by_k.items()}})
+                     "figures": {name: c.found for name, c in by_k.items()}})
     return rows
 
 
-__all__ = ["CURRENT", "JUDGED", "VERSIONS", "Judgement", "across_seeds", "judge", "judge_seeds", "judged_k", "summary",
-           "unanimous"]
+__all__ = ["ACROSS", "DIAGNOSTIC", "JUDGED", "across", "Judgement", "across_seeds", "judge", "judge_seeds", "judged_k", "summary", "unanimous"]

@@ -1,0 +1,128 @@
+"""Stand-ins for fitted models with the face the claims read, and small inputs with known
+verdicts (for the claims' tests only): models built from label sequences and numbers chosen so
+that each verdict follows from the protocol's documented threshold, not from a fit."""
+import numpy as np
+
+from paper_lib.analysis import claims
+from paper_lib.method.clustering import CostCurve
+from paper_lib.method.markov import MarkovChain
+
+
+class Toy:
+    """A fitted-model stand-in with the face the claims read (ModelAtK's): its chain (a real
+    MarkovChain over given label sequences) and its cycles, the transition matrix, the cost
+    curve, the periods, the label sequences and the gait onset."""
+
+    def __init__(self, sequences, n_clusters=None, onset=0, data_period=None, cost_curve=None):
+        self._sequences = [np.asarray(s) for s in sequences]
+        self.n_clusters_ = n_clusters or int(max(s.max() for s in self._sequences)) + 1
+        self.chain_ = MarkovChain(self.n_clusters_).fit(self._sequences)
+        self.cycle_ = self.chain_.dominant_cycle()
+        self.cycle_period_frames_ = self.chain_.cycle_period(self.cycle_)
+        self._onset = onset
+        self.data_period_frames_ = data_period
+        self.cost_curve_ = cost_curve
+
+    frame_time_ = 1 / 120
+    transitions_ = property(lambda self: self.chain_.transitions_)
+    n_frames_ = property(lambda self: sum(len(s) for s in self._sequences))
+    occupancy_ = property(lambda self: self.chain_.occupancy_)
+    natural_k_ = property(lambda self: self.cost_curve_.natural_k)
+
+    def cycles(self):
+        return self.chain_.cycles()
+
+    def paths(self):
+        return self.chain_.paths()
+
+    def path_from(self, cluster):
+        return self.chain_.highest_probability_path(cluster)
+
+    def cycle_period(self, cycle):
+        return self.chain_.cycle_period(cycle)
+
+    def sequence_labels(self):
+        return self._sequences
+
+    def gait_onset(self, sequence=0):
+        return self._onset
+
+
+def loop(states, dwell, repeats=6):
+    return np.repeat(np.tile(np.asarray(states), repeats), dwell)
+
+
+def curve(costs, natural=9):
+    costs = np.asarray(costs, dtype=float)
+    return CostCurve(np.arange(1, len(costs) + 1), costs, "gain", 0.01, natural)
+
+
+K = np.arange(1, 41)
+K48 = np.arange(1, 49)
+STARTUP = np.r_[[4] * 10, [5] * 10]  # two start-up clusters, then the gait from frame 20
+
+
+def sweep(ratio, cv=None):
+    """A sweep over k = 2, 3, ... with the given model/data period ratios."""
+    ks = np.arange(2, 2 + len(ratio))
+    return claims.KSweep(ks, np.asarray(ratio, dtype=float) - 1,
+                         np.zeros(len(ks)) if cv is None else np.asarray(cv, dtype=float), np.full(len(ks), 4))
+
+
+PERIODIC = Toy([loop(range(4), 5)], data_period=20)
+
+
+class Played(Toy):
+    """Claim 7's face: "frames" are numbers whose size is their error; ``shrink`` is what
+    projection does to them."""
+
+    def __init__(self, shrink):
+        super().__init__([loop(range(4), 5)], data_period=20)
+        self._shrink = shrink
+        self.patch_variance_kept = 1.0
+
+    def closest_allowable(self, B):
+        return B * self._shrink, None
+
+    def synthesize(self, project=True):
+        return np.full((10, 2), 1.0)
+
+    def poses(self, B):
+        return B
+
+    def bone_length_error(self, poses):
+        return np.abs(poses).mean(axis=1)
+
+
+class Interpolated(Toy):
+    """Claim 7's face (v2): poses are numbers whose size is their bone-length error; key frames
+    have error ``key``, the frames between them ``between``; projection scales by ``shrink``."""
+
+    def __init__(self, key, between, shrink, outside=0.01):
+        super().__init__([loop(range(4), 5)], data_period=20)
+        self.key, self.between, self.shrink, self.outside = key, between, shrink, outside
+        self.patch_variance_kept, self.n_modes_ = 1.0, 3
+        self.patches_ = (type("Patch", (), {"eigenvalues": np.ones(3)})(),)
+        self.reduced_ = np.array([[0.0], [1.0]])
+
+    def cycle_dwell_times(self):
+        return np.full(4, 5.0)
+
+    def key_frames(self):
+        return np.full((4, 1), self.key)
+
+    def synthesize(self, project=True):
+        B = np.full((20, 1), self.between)
+        return B * self.shrink if project else B
+
+    def closest_allowable(self, B):
+        return B * self.shrink, None
+
+    def distance_to_model(self, B):
+        return np.full(len(B), self.outside)
+
+    def poses(self, B):
+        return B
+
+    def bone_length_error(self, poses):
+        return np.abs(poses).mean(axis=1)
