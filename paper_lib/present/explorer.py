@@ -30,7 +30,7 @@ from ..method.clustering import natural_k
 from ..method.shapes import ALIGNMENTS
 from ..method.space import ShapeSpace
 from . import render
-from .figures import draw_patches, stick_figures, styled
+from .figures import plot_cost_curve, plot_patches, plot_transitions, stick_figures, styled
 
 VARIANCES = (0.8, 0.9, 0.95, 0.99)
 SUMMARY_CLASS = "paper-lib-explorer-summary"  # the browser test reads this text
@@ -94,25 +94,18 @@ class Explorer:
         m = self.model
         fig = plt.figure(figsize=(11, 7.2))
         grid = fig.add_gridspec(2, 3, height_ratios=(1, 0.8))
-        ax = fig.add_subplot(grid[0, 0])
-        c = m.cost_curve_
-        ax.plot(c.ks, c.costs / c.costs[0], "k.-", ms=3)
-        ax.axvline(self.natural_k, color="C3", lw=1, label=f"natural k = {self.natural_k}")
-        ax.axvline(m.n_clusters_, color="C0", lw=1.5, ls="--", label=f"k = {m.n_clusters_}")
-        ax.set(yscale="log", xlabel="k", ylabel="cost(k) / cost(1)", title="cost curve")
-        ax.legend(fontsize=8)
-        ax = fig.add_subplot(grid[0, 1])
-        draw_patches(ax, m)
+        plot_cost_curve(m.cost_curve_, fig.add_subplot(grid[0, 0]),
+                        [(self.natural_k, f"natural k = {self.natural_k}", {"color": "C3", "lw": 1}),
+                         (m.n_clusters_, f"k = {m.n_clusters_}", {"color": "C0", "lw": 1.5, "ls": "--"})],
+                        xlabel="k", title="cost curve")
+        ax = plot_patches(m, fig.add_subplot(grid[0, 1]))
         keys = m.key_frames()
         if len(keys):
             loop = np.vstack([keys, keys[:1]])
             ax.plot(loop[:, 0], loop[:, 1], "r-", lw=1.5)
         ax.set(xlabel="b1", ylabel="b2", title="patches (±3√λ) and the cycle (red)")
         ax.set_aspect("equal", "datalim")
-        ax = fig.add_subplot(grid[0, 2])
-        order = m.cycle_order()
-        ax.imshow(m.transitions_[np.ix_(order, order)], cmap="gray_r", vmin=0, vmax=1)
-        ax.set(title="p_ij, ordered along the cycle", xlabel="C_j at t", ylabel="C_i at t-1")
+        plot_transitions(m.transitions_, fig.add_subplot(grid[0, 2]), m.cycle_order(), title="p_ij, ordered along the cycle")
         ax = fig.add_subplot(grid[1, :])
         if len(keys):
             stick_figures(ax, m.poses(keys), m.body_, labels=[f"C{s}: {d:.0f} fr"

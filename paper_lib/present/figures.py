@@ -1,10 +1,13 @@
-"""The paper's figures, one function each, named by the figure it draws, and a
-deterministic figure writer.
+"""The paper's figures, one function each, named by the figure it draws, the panels they are
+made of, and a deterministic figure writer.
 
-Each ``figNN_*`` function takes fitted models and returns a matplotlib Figure drawn in the
-project's style (:data:`STYLE`, applied to that figure only: importing this module changes
-no global setting); ``publish`` writes it to ``figures/`` (or ``$PAPER_LIB_FIGURES_DIR``) as PNG
-and SVG with no timestamps or software strings, so the files are byte-identical from run to run.
+The ``plot_*`` functions draw one panel on a matplotlib Axes (a new one when ``ax`` is None)
+from values (a cost curve, a transition matrix and an order, a model's patches), so that the
+figures and the explorer (:mod:`.explorer`) draw the same panel the same way. Each ``figNN_*``
+function takes fitted models and returns a matplotlib Figure drawn in the project's style
+(:data:`STYLE`, applied to that figure only: importing this module changes no global setting);
+``publish`` writes it to ``figures/`` (or ``$PAPER_LIB_FIGURES_DIR``) as PNG and SVG with no
+timestamps or software strings, so the files are byte-identical from run to run.
 """
 
 from __future__ import annotations
@@ -137,7 +140,39 @@ def fig05_modes(model, n_modes=3, steps=(-3, -1.5, 0, 1.5, 3), title=""):
     return _strip_figure(rows)
 
 
+def _axes(ax):
+    return plt.subplots()[1] if ax is None else ax
+
+
+def plot_cost_curve(curve, ax=None, marks=(), **labels):
+    """The cost curve: cost(k) / cost(1) against k, on a log scale, with a vertical line at each
+    of ``marks``, (k, legend label, line properties) (Figure 6, the explorer); ``labels`` (title,
+    xlabel, ...) set on the axes."""
+    ax = _axes(ax)
+    ax.plot(curve.ks, curve.costs / curve.costs[0], "k.-", ms=3)
+    for k, label, line in marks:
+        ax.axvline(k, label=label, **line)
+    ax.set(yscale="log", ylabel="cost(k) / cost(1)", **labels)
+    if marks:
+        ax.legend(fontsize=8)
+    return ax
+
+
+def plot_transitions(P, ax=None, order=None, **labels):
+    """A transition matrix as a grey-scale image (dark = probable), its states in ``order``
+    (None: by id) (Figure 9, the explorer); ``labels`` (title, ...) set on the axes."""
+    ax = _axes(ax)
+    order = np.arange(len(P)) if order is None else np.asarray(order)
+    ax.imshow(np.asarray(P)[np.ix_(order, order)], cmap="gray_r", vmin=0, vmax=1, interpolation="nearest")
+    ax.set(xlabel="C_j at t", ylabel="C_i at t-1", **labels)
+    return ax
+
+
 # --- Figure 6: cost curves ----------------------------------------------------------------
+
+#: How Figure 6 marks the natural k (our rule) and the paper's.
+NATURAL_LINE, PAPER_LINE = {"color": "C3", "lw": 1.2}, {"color": "C0", "lw": 1.2, "ls": "--"}
+
 
 @styled
 def fig06_cost_curves(models: dict, paper_k: dict):
@@ -146,12 +181,10 @@ def fig06_cost_curves(models: dict, paper_k: dict):
     for col, (label, m) in enumerate(models.items()):
         c = m.cost_curve_
         ax, gx = axes[0, col], axes[1, col]
-        ax.plot(c.ks, c.costs / c.costs[0], "k.-", ms=3)
-        ax.axvline(c.natural_k, color="C3", lw=1.2, label=f"natural k (rule) = {c.natural_k}")
+        marks = [(c.natural_k, f"natural k (rule) = {c.natural_k}", NATURAL_LINE)]
         if label in paper_k:
-            ax.axvline(paper_k[label], color="C0", lw=1.2, ls="--", label=f"paper's k = {paper_k[label]}")
-        ax.set(yscale="log", title=f"{label}: cost", ylabel="cost(k) / cost(1)")
-        ax.legend(fontsize=8)
+            marks.append((paper_k[label], f"paper's k = {paper_k[label]}", PAPER_LINE))
+        plot_cost_curve(c, ax, marks, title=f"{label}: cost")
         gx.bar(c.ks[:-1], c.gains / c.costs[0], width=0.8, color="0.6")
         gx.axhline(c.tol, color="C3", lw=1, ls=":", label=f"tol = {c.tol:.0%} of cost(1)")
         gx.axvline(c.natural_k, color="C3", lw=1.2)
@@ -163,14 +196,16 @@ def fig06_cost_curves(models: dict, paper_k: dict):
 
 # --- Figure 7 and Figure 1: the CSSPDM ----------------------------------------------------
 
-def draw_patches(ax, model):
-    """The reduced data (modes 1, 2) as grey dots and each patch's +-3 sqrt(lambda) box as a
-    rectangle along its first two local modes (Figure 7)."""
+def plot_patches(model, ax=None):
+    """The reduced data (modes 1, 2) as grey dots and each patch's +-bound sqrt(lambda) box (the
+    model's bound) as a rectangle along its first two local modes (Figure 7, the explorer)."""
+    ax = _axes(ax)
     B = model.reduced_
     ax.plot(B[:, 0], B[:, 1], ".", ms=2, color="0.55")
     for k, patch in enumerate(model.patches_):
         if len(patch.bounds):
             ax.add_patch(Polygon(patch.corners(), closed=True, fill=False, lw=0.9, color=f"C{k % 10}"))
+    return ax
 
 
 @styled
@@ -178,7 +213,7 @@ def fig07_constraints(models: dict):
     """Figure 7: reduced data (modes 1, 2) with every cluster's bounds as a rectangle."""
     fig, axes = plt.subplots(1, len(models), figsize=(4.6 * len(models), 4.2), squeeze=False)
     for ax, (label, m) in zip(axes[0], models.items()):
-        draw_patches(ax, m)
+        plot_patches(m, ax)
         ax.set(title=f"{label}: {m.n_clusters_} clusters", xlabel="b1", ylabel="b2")
         ax.set_aspect("equal", "datalim")
     fig.tight_layout()
@@ -224,12 +259,9 @@ def fig09_transitions(models: dict):
     k-means numbering as in the paper, and with states ordered along the cycle."""
     fig, axes = plt.subplots(2, len(models), figsize=(3.6 * len(models), 7), squeeze=False)
     for col, (label, m) in enumerate(models.items()):
-        P = m.transitions_
         order = m.cycle_order()
-        for row, (mat, what) in enumerate(((P, "cluster ids"), (P[np.ix_(order, order)], "ordered along the cycle"))):
-            ax = axes[row, col]
-            ax.imshow(mat, cmap="gray_r", vmin=0, vmax=1, interpolation="nearest")
-            ax.set(title=f"{label}\n{what}", xlabel="C_j at t", ylabel="C_i at t-1")
+        for row, (states, what) in enumerate(((None, "cluster ids"), (order, "ordered along the cycle"))):
+            ax = plot_transitions(m.transitions_, axes[row, col], states, title=f"{label}\n{what}")
             if row == 1:
                 ticks = np.arange(len(order))
                 ax.set_xticks(ticks, order, fontsize=6)
