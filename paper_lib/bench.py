@@ -164,7 +164,7 @@ def explorer_stress(reply_slice, runs: int = 30, limit: float = 60.0, other="06_
     import shutil
     import tempfile
 
-    from .runner import NOTEBOOK_DIR, execute_notebook
+    from .repro.notebooks import NOTEBOOK_DIR, execute_notebook
 
     work = Path(tempfile.mkdtemp(prefix="paper_lib_stress_"))
     os.environ["PAPER_LIB_FIGURES_DIR"] = str(work / "figures")  # the figures folder stays as it is
@@ -262,7 +262,7 @@ def main(argv=None):
                         help="explorer: use nbclient's own wait for replies, to show the stall")
     args = parser.parse_args(argv)
     if args.part == "explorer":
-        from .runner import REPLY_SLICE
+        from .repro.notebooks import REPLY_SLICE
 
         explorer_stress(None if args.nbclient_wait else REPLY_SLICE, args.runs)
     elif args.part == "commands":

@@ -1,4 +1,4 @@
-"""Command line: ``python -m paper_lib {fetch,fit,figures,synthesize} ...``.
+"""Command line: ``python -m paper_lib {fetch,fit,claims,synthesize,figures,site} ...``.
 
 Errors the user can cause print one line (``paper_lib: error: ...``) and exit with status 2;
 no traceback.
@@ -11,8 +11,6 @@ import json
 import sys
 from pathlib import Path
 
-import numpy as np
-
 from .errors import PaperLibError
 
 
@@ -21,14 +19,6 @@ def _fetch(args):
 
     for trial in args.trials or sorted(registry()):
         print(f"{trial}: {fetch_trial(trial, progressbar=True)}")
-
-
-def resolve_motions(items):
-    """Trial ids (from data/trials.tsv) or BVH paths to motions."""
-    from .data import load_trial, read_bvh, registry
-
-    trials = registry()
-    return [load_trial(x) if x in trials else read_bvh(x) for x in items]
 
 
 def _params(args) -> dict:
@@ -41,42 +31,26 @@ def _params(args) -> dict:
 def _model(args, progress):
     from .method import MotionModel
 
+    from .data import motions_of
+
     return MotionModel(**_params(args), n_clusters=args.k, random_state=args.seed,
-                       progress=progress).fit(resolve_motions(args.motions))
-
-
-def kind_of(items) -> str | None:
-    """"run" or "walk" when every item is a registered trial of that kind; None (unknown)
-    otherwise: a BVH path carries no description, and a mix has no one kind."""
-    from .data import registry
-
-    trials = registry()
-    kinds = {trials[x].kind if x in trials else None for x in items}
-    return kinds.pop() if len(kinds) == 1 else None
+                       progress=progress).fit(motions_of(args.motions))
 
 
 def _claims(args):
     from .analysis import claims
+    from .data import kind_of, motions_of
 
     kind = args.kind or kind_of(args.motions)
     if args.seeds < 1:
         raise PaperLibError(f"--seeds must be at least 1, got {args.seeds}")
     if args.k is not None:
         raise PaperLibError("claims are judged at the paper's k and at the natural k: --k does not apply")
-    motions = resolve_motions(args.motions)
+    motions = motions_of(args.motions)
     seeds = range(args.seed, args.seed + args.seeds)
     if not args.json:
         print(f"judging claims 1-7 by protocol {args.protocol} on {len(seeds)} k-means seed(s)...", flush=True)
-    judged = claims.judge_seeds([(motions, kind)], seeds, **_params(args))[0]
-    first = judged[0]
-    warnings = list(first.warnings)
-    if kind is None:
-        warnings.insert(0, "the kind of motion is not known (a BVH path has no description): judged at the natural k "
-                           "only; pass --kind run or --kind walk for the paper's k")
-    result = {"motions": list(args.motions), "kind": kind, "protocol": args.protocol, "seeds": list(seeds),
-              "natural_k": first.k["natural_k"], "natural_k_per_seed": [j.k["natural_k"] for j in judged],
-              "paper_k": first.k.get("paper_k"), "judged_at": first.k, "order": args.order,
-              "claims": claims.summary(judged, args.protocol), "warnings": warnings}
+    result = claims.report(args.motions, motions, kind, seeds, args.protocol, **_params(args))
     if args.json:
         print(strict_json(result))
         return
@@ -110,52 +84,23 @@ def _fit(args):
         print(f"warning: {warning}")
 
 
-OUTPUTS = (".bvh", ".gif", ".mp4", ".npz", ".csv")
-VIDEO_FPS = {".gif": 20.0, ".mp4": 30.0}
-
-
 def _synthesize(args):
-    from .analysis.synthesis import save_bvh, save_positions
-    from .present.render import render_animation
+    from .present.export import check_output, export
 
     out = Path(args.out)
-    suffix = out.suffix.lower()
-    if suffix not in OUTPUTS:
-        raise PaperLibError(f"--out {out}: expected a {', '.join(OUTPUTS[:-1])} or {OUTPUTS[-1]} file name")
-    if not out.parent.is_dir():
-        raise PaperLibError(f"--out {out}: directory {out.parent} does not exist")
+    check_output(out, args.video_fps)
     if not args.seconds > 0:
         raise PaperLibError(f"--seconds must be positive, got {args.seconds}")
-    if args.video_fps is not None and not args.video_fps > 0:
-        raise PaperLibError(f"--video-fps must be positive, got {args.video_fps}")
     model = _model(args, progress=True)
     n = max(1, int(round(args.seconds / model.frame_time_)))
-    B = model.synthesize(n, mode=args.mode, random_state=args.seed, curve=args.curve, variation=args.variation)
-    print(f"model: {model.n_clusters_} clusters, cycle of {len(model.cycle_)}, period "
-          f"{model.cycle_period_frames_:.1f} frames (data: "
-          f"{model.data_period_frames_ or 'none'}); {n} frames, mode {args.mode}",
-          file=sys.stderr)
-    poses = model.poses(B)
-    if suffix in VIDEO_FPS:  # renders follow the body (on the spot): it stays large in the frame
-        step = max(1, int(round(1.0 / ((args.video_fps or VIDEO_FPS[suffix]) * model.frame_time_))))
-        render_animation(out, poses[::step], model.body_, fps=1.0 / (step * model.frame_time_), progress=True)
-        print(out)
-        return
-    if not args.on_the_spot:
-        poses = model.travel(poses)
-        speed = float(np.linalg.norm(model.velocity_))
-        print(f"travelling at {speed:.2f} units/s (the training motion's steady speed)", file=sys.stderr)
-    if suffix == ".bvh":
-        save_bvh(out, model, poses)
-    else:
-        save_positions(out, poses, model.body_, model.frame_time_)
-    print(out)
+    print(export(model, out, n, mode=args.mode, random_state=args.seed, curve=args.curve, variation=args.variation,
+                 on_the_spot=args.on_the_spot, video_fps=args.video_fps, say=lambda line: print(line, file=sys.stderr)))
 
 
 def _figures(args):
     """Execute every notebook in place, each writing its figures; ``--jobs`` at a time."""
     from ._parallel import available_cores
-    from .runner import NOTEBOOK_DIR, missing_requirements, run_notebooks
+    from .repro.notebooks import NOTEBOOK_DIR, missing_requirements, run_notebooks
 
     paths = sorted(NOTEBOOK_DIR.glob("*.ipynb")) if not args.notebooks else [Path(p) for p in args.notebooks]
     if not paths:
@@ -175,11 +120,11 @@ def _figures(args):
         print(f"rewritten: notebooks/{name}: " + "; ".join(changes))
     for line in report.figures:
         print(f"rewritten: figures/{line}")
-    if not args.notebooks:  # every notebook ran: the README's copies of their outputs follow them
-        from .runner import sync_readme
+    if not args.notebooks:  # every notebook ran: the README's and docs' copies of their outputs follow them
+        from .repro.blocks import sync
 
-        for marker in sync_readme():
-            print(f"rewritten: README.md block '{marker}' (notebook output)")
+        for block in sync():
+            print(f"rewritten: block {block} (a notebook output)")
 
 
 def _site(args):
@@ -200,16 +145,20 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _model_options(p):
+    from .method.model import PARAMETERS as D  # the defaults, as the model's signature writes them
+    from .method.shapes import ALIGNMENTS
+
     p.add_argument("motions", nargs="+", metavar="TRIAL_OR_BVH_PATH",
                    help="trial ids from data/trials.tsv or BVH paths; several make one model of several sequences")
-    p.add_argument("--alignment", default="root-horizontal", choices=["none", "root-horizontal", "procrustes"])
-    p.add_argument("--variance-kept", type=float, default=0.95, help="variance kept by the linear PDM (default 0.95)")
-    p.add_argument("--k", type=int, default=None, help="number of clusters (default: the natural k)")
+    p.add_argument("--alignment", default=D["alignment"], choices=ALIGNMENTS)
+    p.add_argument("--variance-kept", type=float, default=D["variance_kept"],
+                   help=f"variance kept by the linear PDM (default {D['variance_kept']:g})")
+    p.add_argument("--k", type=int, default=D["n_clusters"], help="number of clusters (default: the natural k)")
     p.add_argument("--k-max", type=int, default=None,
-                   help="largest k of the cost curve (default 40; claims: 48, the protocol's)")
-    p.add_argument("--fps", type=float, default=None, help="resample to this frame rate first")
-    p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    p.add_argument("--order", type=int, choices=[1, 2], default=1,
+                   help=f"largest k of the cost curve (default {D['k_max']}; claims: the protocol's)")
+    p.add_argument("--fps", type=float, default=D["fps"], help="resample to this frame rate first")
+    p.add_argument("--seed", type=int, default=D["random_state"], help=f"random seed (default {D['random_state']})")
+    p.add_argument("--order", type=int, choices=[1, 2], default=D["order"],
                    help="order of the chain whose cycle is the model's: 1, the paper's (default), or 2")
 
 
@@ -234,8 +183,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--kind", choices=["run", "walk"], default=None,
                    help="whose paper k applies (default: from the trials' descriptions; a BVH path's kind is unknown, "
                         "and it is judged at the natural k only)")
-    p.add_argument("--protocol", choices=["v1", "v2"], default="v2",
-                   help="the version of the claims protocol to judge by (default v2, the current one)")
+    from .analysis.claims.protocol import CURRENT, VERSIONS
+
+    p.add_argument("--protocol", choices=list(VERSIONS), default=CURRENT,
+                   help=f"the version of the claims protocol to judge by (default {CURRENT}, the current one)")
     p.add_argument("--seeds", type=int, default=5, help="k-means seeds from --seed on; a verdict that differs "
                                                         "between them is 'unstable' (default 5)")
     p.add_argument("--json", action="store_true", help="print one JSON object")

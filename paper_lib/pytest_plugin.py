@@ -6,7 +6,7 @@
   caller set no ``PAPER_LIB_DATA_MIRROR``.
 * Notebooks run under nbval write their figures to a temporary folder and check each one
   against the committed ``figures/`` as they write it: a figure beyond the tolerance of
-  :mod:`paper_lib.present.reference` fails the cell that drew it.
+  :mod:`paper_lib.repro.tolerance` fails the cell that drew it.
 * nbval compares each cell's printed results with the committed ones by that module's
   tolerance for numbers (one unit in the last printed digit; whole numbers exactly), and
   character for character otherwise.
@@ -34,7 +34,7 @@ TEST_CORETYPE = "Sandybridge"
 def _tolerant(compare_outputs):
     """nbval's comparison, given regenerated outputs whose values within tolerance of the
     committed ones have been replaced by them: nbval then reports only real differences."""
-    from .present.reference import settle
+    from .repro.tolerance import settle
 
     @functools.wraps(compare_outputs)
     def compare(self, test, ref, skip_compare=None):
@@ -68,7 +68,7 @@ def pytest_configure(config):
 
 @functools.lru_cache(maxsize=None)
 def _long_notebook(path: str) -> bool:
-    from .runner import settings
+    from .repro.notebooks import settings
 
     return bool(settings(path).get("long"))
 
@@ -92,7 +92,7 @@ def pytest_report_header(config):
 
 def pytest_ignore_collect(collection_path: Path, config):
     """A notebook that needs an optional extra that is not installed is not collected."""
-    from .runner import missing_requirements
+    from .repro.notebooks import missing_requirements
 
     if collection_path.suffix == ".ipynb" and missing_requirements(collection_path):
         return True

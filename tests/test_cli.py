@@ -2,7 +2,7 @@ import json
 
 import pytest
 
-from paper_lib.runner import missing_requirements
+from paper_lib.repro.notebooks import missing_requirements
 
 from command import run, run_process, strict_json
 

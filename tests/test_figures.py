@@ -1,6 +1,6 @@
 """Figure files: every committed figure is made by a notebook and every notebook's figure is
 committed; regenerated figures are compared with the committed ones by the tolerance of
-paper_lib.present.reference as the notebooks write them (failing the cell under the suite,
+paper_lib.repro.tolerance as the notebooks write them (failing the cell under the suite,
 keeping or replacing the file under make figures), which these tests check both ways, on
 the real Figure 7 too."""
 import json
@@ -12,7 +12,7 @@ import imageio.v3 as iio
 import numpy as np
 import pytest
 
-from paper_lib.present import reference
+from paper_lib.repro import tolerance as reference
 
 ROOT = Path(__file__).resolve().parents[1]
 FIGURES = ROOT / "figures"

@@ -6,7 +6,7 @@ import pytest
 
 PACKAGE = Path(__file__).resolve().parents[1] / "paper_lib"
 LAYERS = {"errors": 0, "_atomic": 0, "_ties": 0, "_parallel": 0, "_validation": 0, "_geometry": 0, "paper": 0, "data": 1, "method": 2, "analysis": 3,
-          "present": 4, "site": 5, "cli": 5, "bench": 5, "runner": 5, "pytest_plugin": 5, "__main__": 5, "__init__": 5}
+          "present": 4, "repro": 4, "site": 5, "cli": 5, "bench": 5, "pytest_plugin": 5, "__main__": 5, "__init__": 5}
 
 
 def _layer(module: str) -> int:

@@ -12,7 +12,7 @@ import nbformat
 import pytest
 from nbformat.v4 import new_code_cell, new_notebook, new_output
 
-from paper_lib.present import reference
+from paper_lib.repro import tolerance as reference
 
 ROOT = Path(__file__).resolve().parents[1]
 

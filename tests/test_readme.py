@@ -1,18 +1,35 @@
 """The README's results can never go stale: they are the notebooks' own outputs."""
-import json
 from pathlib import Path
+
+import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 README = (ROOT / "README.md").read_text()
 
 
-def test_readme_results_are_the_notebooks_outputs():
-    from paper_lib.runner import README_BLOCKS, markdown_output, readme_blocks
+def test_the_readmes_and_the_docs_results_are_the_notebooks_outputs():
+    from paper_lib.repro import blocks
 
-    blocks = readme_blocks(README)
-    for marker, (name, call) in README_BLOCKS.items():
-        nb = json.loads((ROOT / "notebooks" / f"{name}.ipynb").read_text())
-        assert blocks.get(marker) == markdown_output(nb, call), marker
+    outputs = blocks.cell_outputs()
+    found = 0
+    for path in blocks.files():
+        for name, body in blocks.blocks(path.read_text()).items():
+            assert body == outputs[name], f"{path.name}: {name}"
+            found += 1
+    assert found >= len(outputs) > 0
+
+
+def test_a_stale_or_unnamed_block_is_found(tmp_path, monkeypatch):
+    from paper_lib.errors import PaperLibError
+    from paper_lib.repro import blocks
+
+    page = tmp_path / "page.md"
+    page.write_text("<!-- begin: tally -->\nold\n<!-- end: tally -->\n")
+    monkeypatch.setattr(blocks, "files", lambda: [page])
+    assert blocks.sync() == ["page.md: tally"] and blocks.blocks(page.read_text())["tally"] == blocks.cell_outputs()["tally"]
+    page.write_text("<!-- begin: nowhere -->\n<!-- end: nowhere -->\n")
+    with pytest.raises(PaperLibError, match="no notebook cell names the block"):
+        blocks.sync()
 
 
 def test_gallery_shows_every_figure():

@@ -190,6 +190,7 @@ def save_positions(path, positions, body, frame_time):
             header = ",".join(f"{n}_{a}" for n in body.names for a in "xyz")
             np.savetxt(tmp, positions.reshape(len(positions), -1), delimiter=",", header=header, comments="",
                        fmt="%.5f")
+    return path
 
 
 def key_frames_against_centres(model) -> float:

@@ -147,3 +147,17 @@ def fetch_trial(trial_id: str, *, progressbar: bool = False) -> Path:
 def load_trial(trial_id: str, **read_options) -> Motion:
     """Read a registered trial (verified by :func:`fetch_trial`) with :func:`read_bvh`."""
     return read_bvh(fetch_trial(trial_id), **read_options)
+
+
+def motions_of(items) -> list[Motion]:
+    """Trial ids (of the registry) or BVH paths to motions."""
+    trials = registry()
+    return [load_trial(x) if x in trials else read_bvh(x) for x in items]
+
+
+def kind_of(items) -> str | None:
+    """"run" or "walk" when every item is a registered trial of that kind; None (unknown)
+    otherwise: a BVH path carries no description, and a mix has no one kind."""
+    trials = registry()
+    kinds = {trials[x].kind if x in trials else None for x in items}
+    return kinds.pop() if len(kinds) == 1 else None

@@ -19,7 +19,7 @@ import numpy as np
 from matplotlib.patches import Polygon
 
 from .. import paper
-from .reference import figure_files, figures_dir
+from ..repro.tolerance import figure_files, figures_dir
 from .render import SIDE_COLOURS, render_strip, render_trajectory, side_of
 
 #: The figures' matplotlib settings (the SVG hash salt keeps element ids the same run to run).

@@ -19,7 +19,7 @@ import numpy as np
 
 from ..errors import ParameterError
 from .._atomic import atomic_path
-from .reference import figure_files
+from ..repro.tolerance import figure_files
 
 SIDE_COLOURS = {"left": "#3b6fb6", "right": "#e08a2c", "centre": "#8c8c8c"}
 JOINT_COLOUR = "#4d4d4d"

@@ -24,8 +24,8 @@ from .measures import (NotTestable, calibration, chain_cycles, elbow_strength, k
                        phase_matched_error, self_transitions, startup_states)
 from .protocol import (AMENDMENTS, CURRENT, ELBOW_RATIO, FAILS, FIXED, FIXED_V2, HOLDS, KINDS, NOT_TESTABLE, PARTLY,
                        PERIOD_TOLERANCE, PROTOCOL, PROTOCOL_V1, PROTOCOL_V2, SEEDS, UNSTABLE, VERDICTS, VERSIONS)
-from .run import (ACROSS, DIAGNOSTIC, JUDGED, Judgement, across, across_seeds, judge, judge_seeds, judged_k, summary,
-                  unanimous)
+from .run import (ACROSS, DIAGNOSTIC, JUDGED, Judgement, across, across_seeds, judge, judge_seeds, judged_k, report,
+                  summary, unanimous)
 
 
 def __getattr__(name):
@@ -46,4 +46,4 @@ __all__ = ["Claim", "Finding", "REGISTRY", "across_models", "combine", "not_test
            "k_sweep", "KSweep", "phase_matched_error", "self_transitions", "startup_states", "AMENDMENTS", "CURRENT",
            "ELBOW_RATIO", "FAILS", "FIXED", "FIXED_V2", "HOLDS", "KINDS", "NOT_TESTABLE", "PARTLY", "PERIOD_TOLERANCE",
            "PROTOCOL", "PROTOCOL_V1", "PROTOCOL_V2", "SEEDS", "UNSTABLE", "VERDICTS", "VERSIONS", "DIAGNOSTIC",
-           "ACROSS", "JUDGED", "Judgement", "across", "across_seeds", "judge", "judge_seeds", "judged_k", "summary", "unanimous", "protocol"]
+           "ACROSS", "JUDGED", "Judgement", "across", "across_seeds", "judge", "judge_seeds", "judged_k", "report", "summary", "unanimous", "protocol"]

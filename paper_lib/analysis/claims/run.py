@@ -18,6 +18,7 @@ from dataclasses import dataclass
 
 from ... import paper
 from ...errors import ParameterError
+from ...method.model import PARAMETERS
 from . import measures as m
 from .core import Claim, not_testable, rule, verdict_of
 from .protocol import (CURRENT, DEFORMITY_VARIANCE, DIAGNOSTIC_FPS, ELBOW_K_MAX, KINDS, SEEDS,
@@ -206,6 +207,23 @@ def summary(judged: list[Judgement], version: str = CURRENT) -> list[dict]:
                      "per_seed": {name: each for name, (_, each) in stable[number].items()},
                      "figures": {name: c.found for name, c in by_k.items()}})
     return rows
+
+
+UNKNOWN_KIND = ("the kind of motion is not known (a BVH path has no description): judged at the natural k only; "
+                "pass --kind run or --kind walk for the paper's k")
+
+
+def report(names, motions, kind: str | None, seeds, version: str = CURRENT, **params) -> dict:
+    """Every claim on one model of ``motions`` (named ``names``) per k-means seed, as the plain
+    JSON of ``python -m paper_lib claims``: the kind, the k judged at, the claims of ``version``
+    (:func:`summary`) and the model's warnings."""
+    seeds = list(seeds)
+    judged = judge_seeds([(motions, kind)], seeds, **params)[0]
+    first = judged[0]
+    return {"motions": list(names), "kind": kind, "protocol": version, "seeds": seeds,
+            "natural_k": first.k["natural_k"], "natural_k_per_seed": [j.k["natural_k"] for j in judged],
+            "paper_k": first.k.get("paper_k"), "judged_at": first.k, "order": params.get("order", PARAMETERS["order"]),
+            "claims": summary(judged, version), "warnings": ([UNKNOWN_KIND] if kind is None else []) + list(first.warnings)}
 
 
 __all__ = ["ACROSS", "DIAGNOSTIC", "JUDGED", "across", "Judgement", "across_seeds", "judge", "judge_seeds", "judged_k", "summary", "unanimous"]

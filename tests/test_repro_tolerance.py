@@ -1,4 +1,4 @@
-"""The tolerances regenerated outputs are compared by (paper_lib.present.reference): they pass
+"""The tolerances regenerated outputs are compared by (paper_lib.repro.tolerance): they pass
 rounding noise, a sub-pixel shift and a last printed digit, and fail every real change."""
 import base64
 import io
@@ -13,7 +13,7 @@ from hypothesis import given, settings  # noqa: E402
 from hypothesis import strategies as st  # noqa: E402
 from matplotlib.patches import Rectangle  # noqa: E402
 
-from paper_lib.present.reference import compare_pixels, decode_png, settle, text_difference  # noqa: E402
+from paper_lib.repro.tolerance import compare_pixels, decode_png, settle, text_difference  # noqa: E402
 
 
 def _drawing(line_shift=0.0, box_shift=0.0, box=True, colour="C1", bend=0.0):

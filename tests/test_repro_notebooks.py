@@ -7,7 +7,7 @@ import nbformat
 from nbformat.v4 import new_code_cell, new_markdown_cell, new_notebook, new_output
 
 from command import run_process
-from paper_lib.runner import keep_unchanged
+from paper_lib.repro.notebooks import keep_unchanged
 
 
 def _notebook(*printed):

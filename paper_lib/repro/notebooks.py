@@ -2,7 +2,7 @@
 
 Every notebook is executed in place, several side by side; its figures are written to
 ``figures/``. What did not really change is left as it was: a cell whose regenerated
-outputs are within the tolerance of :mod:`paper_lib.present.reference` keeps its committed
+outputs are within the tolerance of :mod:`paper_lib.repro.tolerance` keeps its committed
 outputs, a notebook none of whose cells changed is not rewritten at all, and a figure within
 tolerance of the committed file leaves that file untouched. So on a machine whose CPU rounds
 differently in the last bits, ``git status`` stays clean; what did change is listed, with how.
@@ -20,10 +20,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from queue import Empty
 
-from ._atomic import atomic_path
-from .errors import PaperLibError
+from .._atomic import atomic_path
+from ..errors import PaperLibError
 
-NOTEBOOK_DIR = Path(__file__).resolve().parent.parent / "notebooks"
+NOTEBOOK_DIR = Path(__file__).resolve().parents[2] / "notebooks"
 WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
 #: The longest single wait for a kernel's reply on the shell channel (see :func:`_client_class`).
 REPLY_SLICE = 1.0
@@ -110,7 +110,7 @@ def keep_unchanged(new, old) -> list[str]:
 def _settle(new, old):
     from nbval.plugin import coalesce_streams
 
-    from .present.reference import settle
+    from .tolerance import settle
 
     return settle(coalesce_streams(copy.deepcopy(new)), coalesce_streams(copy.deepcopy(old)))
 
@@ -166,7 +166,7 @@ def run_notebooks(paths, jobs: int, timeout: int, progress=print) -> Report:
     in place (see :func:`execute_notebook`); raise PaperLibError naming every failed one."""
     from concurrent.futures import ProcessPoolExecutor, as_completed
 
-    from .present.reference import CHANGES_ENV
+    from .tolerance import CHANGES_ENV
 
     paths = [Path(p) for p in paths]
     kernel_dir = tempfile.mkdtemp(prefix="paper_lib_kernels_")
@@ -199,57 +199,3 @@ def run_notebooks(paths, jobs: int, timeout: int, progress=print) -> Report:
     if failed:
         raise PaperLibError("; ".join(failed))
     return Report(seconds, notebooks, figures)
-
-
-#: The README's blocks that are notebook outputs: marker -> (notebook, the one code cell's call).
-#: ``make figures`` writes them into README.md between ``<!-- begin: name -->`` and
-#: ``<!-- end: name -->``; ``tests/test_readme.py`` checks that they are equal.
-README_BLOCKS = {
-    "protocol": ("08_claims", "tables.protocol_table(claims.PROTOCOL_V2)"),
-    "amendments": ("08_claims", "tables.amendments_table("),
-    "tally": ("08_claims", "tables.tallies_side_by_side("),
-    "rescience": ("08_claims", "tables.rescience_table("),
-    "verdicts": ("08_claims", 'tables.verdict_table(matrix, "v2"))'),
-    "verdicts v1": ("08_claims", 'tables.verdict_table(matrix, "v1"))'),
-    "moved": ("08_claims", "tables.moved_table("),
-    "findings": ("08_claims", "tables.findings("),
-}
-README = NOTEBOOK_DIR.parent / "README.md"
-
-
-def markdown_output(nb: dict, call: str) -> str:
-    """The Markdown output of the one code cell of notebook ``nb`` (as JSON) whose source has ``call``."""
-    (cell,) = [c for c in nb["cells"] if c["cell_type"] == "code" and call in "".join(c["source"])]
-    (out,) = [o for o in cell["outputs"] if "text/markdown" in o.get("data", {})]
-    return "".join(out["data"]["text/markdown"]).strip()
-
-
-def readme_blocks(readme: str) -> dict:
-    """{marker: the README's text between its begin and end markers}."""
-    import re
-
-    return {m.group(1): m.group(2).strip() for m in
-            re.finditer(r"<!-- begin: ([^>]+?) -->\n(.*?)<!-- end: \1 -->", readme, re.S)}
-
-
-def sync_readme() -> list[str]:
-    """Write the notebooks' outputs into the README's blocks (:data:`README_BLOCKS`); return
-    the markers that changed."""
-    text = README.read_text()
-    new, changed = text, []
-    notebooks = {}
-    for marker, (name, call) in README_BLOCKS.items():
-        nb = notebooks.setdefault(name, json.loads((NOTEBOOK_DIR / f"{name}.ipynb").read_text()))
-        block = markdown_output(nb, call)
-        old = readme_blocks(new).get(marker)
-        if old is None:
-            raise PaperLibError(f"README.md has no block '<!-- begin: {marker} -->' ... '<!-- end: {marker} -->'")
-        if old != block:
-            start = new.index(f"<!-- begin: {marker} -->\n") + len(f"<!-- begin: {marker} -->\n")
-            end = new.index(f"<!-- end: {marker} -->", start)
-            new = new[:start] + block + "\n" + new[end:]
-            changed.append(marker)
-    if changed:
-        with atomic_path(README) as tmp:
-            tmp.write_text(new)
-    return changed
