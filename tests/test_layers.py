@@ -112,3 +112,14 @@ def test_no_module_imports_one_that_imports_it_back():
 
 def test_a_circle_is_found():
     assert _cycles({"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}) == [["a", "b", "c", "a"]]
+
+
+def _test_file_of(path: Path) -> str:
+    parts = [p.removesuffix(".py").lstrip("_") for p in path.relative_to(PACKAGE).parts]
+    return "test_" + "_".join(parts) + ".py"
+
+
+def test_every_module_of_method_and_analysis_has_a_test_file():
+    tests = {p.name for p in (PACKAGE.parent / "tests").glob("test_*.py")}
+    modules = [p for layer in ("method", "analysis") for p in (PACKAGE / layer).rglob("*.py") if p.name != "__init__.py"]
+    assert modules and [_test_file_of(p) for p in modules if _test_file_of(p) not in tests] == []
