@@ -117,10 +117,10 @@ def bvh_text(layout: Layout, joints, values) -> str:
     return ("\ufeff" if layout.bom else "") + text
 
 
-def write(path, layout: Layout, n_frames: int, gesture: bool = False):
+def write(path, layout: Layout, n_frames: int, gesture: bool = False, period_s: float = 1.0):
     """Write a fixture file and return (joints, values) as written."""
     joints = skeleton(layout.fingers)
-    values = motion(layout, joints, n_frames, gesture=gesture)
+    values = motion(layout, joints, n_frames, period_s, gesture=gesture)
     values = np.round(values, 6)  # what the file holds
     path.write_bytes(bvh_text(layout, joints, values).encode("utf-8"))
     return joints, values

@@ -13,8 +13,9 @@ class Toy:
     MarkovChain over given label sequences) and its cycles, the transition matrix, the cost
     curve, the periods, the label sequences and the gait onset."""
 
-    def __init__(self, sequences, n_clusters=None, onset=0, data_period=None, cost_curve=None):
+    def __init__(self, sequences, n_clusters=None, onset=0, data_period=None, cost_curve=None, periods=None):
         self._sequences = [np.asarray(s) for s in sequences]
+        self._periods = periods or [data_period] * len(self._sequences)
         self.n_clusters_ = n_clusters or int(max(s.max() for s in self._sequences)) + 1
         self.chain_ = MarkovChain(self.n_clusters_).fit(self._sequences)
         self.cycle_ = self.chain_.dominant_cycle()
@@ -28,6 +29,11 @@ class Toy:
     n_frames_ = property(lambda self: sum(len(s) for s in self._sequences))
     occupancy_ = property(lambda self: self.chain_.occupancy_)
     natural_k_ = property(lambda self: self.cost_curve_.natural_k)
+    labels_ = property(lambda self: np.concatenate(self._sequences))
+    sequence_lengths_ = property(lambda self: tuple(len(s) for s in self._sequences))
+
+    def sequence_periods(self):
+        return list(self._periods)
 
     def cycles(self):
         return self.chain_.cycles()
@@ -126,3 +132,40 @@ class Interpolated(Toy):
 
     def bone_length_error(self, poses):
         return np.abs(poses).mean(axis=1)
+
+
+class Blended(Toy):
+    """Claim 7's face (v3): a played cycle through key frames ``keys`` (1-D reduced coordinates)
+    held ``dwell`` frames each, joined by straight lines (the real playback); a pose's
+    bone-length error is ``error(value)``; projection scales by ``shrink``."""
+
+    def __init__(self, keys, dwell, error, shrink=1.0):
+        super().__init__([loop(range(len(keys)), dwell)], data_period=dwell * len(keys))
+        self.keys, self.dwell, self.error, self.shrink = np.asarray(keys, dtype=float)[:, None], dwell, error, shrink
+        self.patch_variance_kept, self.n_modes_ = 0.95, 1
+        self.patches_ = (type("Patch", (), {"eigenvalues": np.ones(1)})(),)
+        self.reduced_ = np.array([[0.0], [1.0]])
+
+    def cycle_dwell_times(self):
+        return np.full(len(self.keys), float(self.dwell))
+
+    def key_frames(self):
+        return self.keys
+
+    def synthesize(self, project=True):
+        from paper_lib.method.playback import through_keys
+
+        B = through_keys(self.keys, self.cycle_dwell_times(), np.arange(self.dwell * len(self.keys)))
+        return B * self.shrink if project else B
+
+    def closest_allowable(self, B):
+        return B * self.shrink, None
+
+    def distance_to_model(self, B):
+        return np.zeros(len(B))
+
+    def poses(self, B):
+        return B
+
+    def bone_length_error(self, poses):
+        return self.error(np.asarray(poses)[:, 0])

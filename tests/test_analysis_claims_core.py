@@ -4,19 +4,20 @@ once under (version, claim id), the id and the paper's statement supplied by the
 import pytest
 
 from paper_lib.analysis import claims
-from paper_lib.analysis.claims import CURRENT, FAILS, HOLDS, NOT_TESTABLE, PARTLY, VERSIONS, core
+from paper_lib.analysis.claims import CURRENT, FAILS, HOLDS, NOT_TESTABLE, PARTLY, core
+from paper_lib.analysis.claims.protocol import WRITTEN
 from paper_lib.analysis.claims import v1, v2
 
 from claims_fixtures import Toy, loop
 
 
 def test_every_claim_of_every_version_has_one_registered_verdict():
-    for version, rules in VERSIONS.items():
+    for version, rules in WRITTEN.items():
         for r in rules:
             entry = claims.verdict_of(r.claim, version)
-            assert entry.takes in core.TAKES
-    assert {v for v, _ in claims.REGISTRY} == set(VERSIONS)
-    assert len(claims.REGISTRY) == sum(len(rules) for rules in VERSIONS.values())
+            assert entry.takes in core.TAKES and entry.version == version
+    assert {v for v, _ in claims.REGISTRY} == set(WRITTEN) >= set(claims.VERSIONS)
+    assert len(claims.REGISTRY) == sum(len(rules) for rules in WRITTEN.values())
     assert claims.per_model("v2") == ("1a", "2a", "3a", "3b", "4", "5a", "5b", "6a", "6b", "7a", "7b")
     assert claims.across_models("v1") == ("1b", "2b")
     with pytest.raises(KeyError, match="no verdict is registered for claim '9'"):
@@ -56,3 +57,53 @@ def test_combine(conditions, expected):
 def test_a_bad_registration_is_refused():
     with pytest.raises(ValueError, match="takes must be one of"):
         core.verdict("v2", "2a", takes="everything")
+    with pytest.raises(ValueError, match="says what it reads"):
+        core.verdict("v2", "1b", takes="sets")
+    with pytest.raises(ValueError, match="sense must be one of"):
+        core.Test("x", 1.0, "=>", 0.5)
+
+
+@pytest.mark.parametrize("value, sense, threshold, passes, margin, relative", [
+    (0.55, ">", 0.5, True, 0.05, 0.1),  # 10% above: a threshold 20% higher would fail it
+    (0.45, ">", 0.5, False, -0.05, -0.1),
+    (0.08, "<=", 0.1, True, 0.02, 0.2),
+    (0.3, ">", 0.0, True, 0.3, None),  # no relative margin at a threshold of 0
+])
+def test_a_test_states_its_value_threshold_and_margin(value, sense, threshold, passes, margin, relative):
+    t = core.Test("m", value, sense, threshold)
+    assert t.passes is passes and t.margin == pytest.approx(margin)
+    assert (t.relative is None) if relative is None else t.relative == pytest.approx(relative)
+    assert t.as_json()["threshold"] == threshold
+
+
+def test_a_verdicts_thresholds_are_its_keyword_only_parameters():
+    assert core.thresholds_of(v1.dominance.__wrapped__) == {"dominant": 0.5}
+    assert claims.verdict_of("6a", "v3").thresholds == {"share": (0.5, 0.75), "startup_seconds": 0.5}
+    # a band keeps its centre: its half-width moves (claim 6a's 50-75% still holds the paper's 63%)
+    assert core.scaled((0.5, 0.75), 0.8) == pytest.approx((0.525, 0.725)) and core.scaled(0.1, 0.8) == pytest.approx(0.08)
+    c = claims.Claim("2a", "-", "-", "-", HOLDS, {}, (core.Test("a", 0.55, ">", 0.5), core.Test("b", 0.9, ">", 0.5),
+                                                      core.Test("every", 1.0, ">=", 1.0, fixed=True),
+                                                      core.Test("none", float("nan"), ">", 0.5)))
+    assert c.nearest.measure == "a"  # 10% from its threshold, against 80%; a fixed or unmeasured test is no margin
+
+
+@pytest.mark.parametrize("verdicts, expected", [
+    ([HOLDS, HOLDS, PARTLY], "reproduces"),
+    ([HOLDS, FAILS], "partly reproduces"),  # half is not more than half
+    ([HOLDS, NOT_TESTABLE, NOT_TESTABLE], "reproduces"),  # over the models that can test it
+    ([FAILS, FAILS, NOT_TESTABLE], "does not reproduce"),
+    ([FAILS, PARTLY], "partly reproduces"),
+    ([NOT_TESTABLE] * 3, "not testable here"),
+    ([], "not testable here"),
+])
+def test_the_conclusion_rule_on_one_seed(verdicts, expected):
+    assert core.conclusion(verdicts) == expected
+
+
+@pytest.mark.parametrize("per_seed, expected", [
+    (["reproduces"] * 4 + ["partly reproduces"], ("reproduces", 4)),  # one seed does not make it unstable
+    (["reproduces", "reproduces", "partly reproduces", "partly reproduces", "does not reproduce"], ("unstable", 2)),
+    (["partly reproduces"] * 3 + ["reproduces"] * 2, ("partly reproduces", 3)),
+])
+def test_a_claims_conclusion_is_the_majority_of_its_seeds(per_seed, expected):
+    assert core.over_seeds(per_seed) == expected

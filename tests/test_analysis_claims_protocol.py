@@ -9,5 +9,27 @@ def test_every_protocol_rule_names_a_headline_k_and_v2_amends_v1_in_the_open():
     assert [r.claim for r in claims.PROTOCOL_V2] == ["1a", "1b", "2a", "2b", "3a", "3b", "4", "5a", "5b", "6a", "6b",
                                                       "7a", "7b"]
     assert claims.PROTOCOL is claims.PROTOCOL_V2
-    for a in claims.AMENDMENTS:  # each change says what, from which sentence of the paper, and why
-        assert a.v1 and a.v2 and a.sentence.startswith('"') and a.why
+    for a in claims.AMENDMENTS + claims.AMENDMENTS_V3:  # each says what, from which sentence of the paper, and why
+        assert a.claims and a.was and a.now and a.sentence.startswith('"') and a.why
+
+
+def test_v3_amends_v2_by_written_amendments_and_answers_every_point_of_the_review():
+    ids = [r.claim for r in claims.PROTOCOL_V3]
+    assert ids == [r.claim for r in claims.PROTOCOL_V2]
+    changed = {c for a in claims.AMENDMENTS_V3 for c in a.claims}
+    for old, new in zip(claims.PROTOCOL_V2, claims.PROTOCOL_V3):  # a changed row is an amended claim
+        assert (old == new) or new.claim in changed, new.claim
+    assert [point for point, *_ in claims.RESPONSE] == list(range(1, 14))
+    named = {f"A{i}" for i in range(1, len(claims.AMENDMENTS_V3) + 1)}
+    for _, found, change, amendments in claims.RESPONSE:
+        assert found and change and set(amendments) <= named
+    assert {a for *_, amendments in claims.RESPONSE for a in amendments} == named  # every amendment answers a point
+
+
+def test_no_protocol_text_speaks_of_sessions():
+    from paper_lib.analysis.claims import protocol
+
+    texts = [protocol.FIXED, protocol.FIXED_V2, protocol.FIXED_V3, protocol.CONCLUSION_RULE]
+    texts += [str(x) for rules in protocol.WRITTEN.values() for x in rules]
+    texts += [str(a) for a in claims.AMENDMENTS + claims.AMENDMENTS_V3] + [str(r) for r in claims.RESPONSE]
+    assert not [t for t in texts if "session" in t.lower()]

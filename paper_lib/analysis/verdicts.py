@@ -1,17 +1,21 @@
-"""The claims protocol, both versions (:mod:`paper_lib.analysis.claims.protocol`), run on
-every registered walk and run and on protocol v2's multi-take run models, over several k-means
+"""The claims protocol, every version (:mod:`paper_lib.analysis.claims.protocol`), run on
+every registered walk and run and on the run models of several takes, over several k-means
 seeds: the verdict matrix (model sets x claims, at each k, per version), the claims that
-compare sets (1b, 2b), "holds on N of M testable sets" per claim, the cells that moved from
-v1 to v2, and the run verdicts that change between single takes and their multi-take model.
+compare sets (1b, 2b), "holds on N of M testable sets" per claim, each verdict again under
+the perturbations of the robustness check (v3: fragile when one changes it), the conclusion
+per claim (:data:`~paper_lib.analysis.claims.protocol.CONCLUSION_RULE`), the cells that moved
+from one version to the next (each counted once), and the run verdicts that change between
+single takes and their multi-take model.
 
-Each version is tallied on the sets it judges: v1 on every registered trial as one take, v2
-on the walks (single takes) and the run models (several takes of one subject); the single-take
-runs are shown beside.
+Each version is tallied on the sets it judges (:meth:`Matrix.headline_sets`): v1 on every
+registered trial as one take; v2 on the walks (single takes) and the run models (several takes
+of one subject); v3 on those and on every single-take run long enough to hold
+:data:`~paper_lib.analysis.claims.protocol.RUN_STRIDES` of its periods and in no run model.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from functools import lru_cache
 
 import numpy as np
@@ -19,28 +23,76 @@ import numpy as np
 from .. import paper
 from ..data import load_trial, registry
 from . import claims, study
-from .claims.protocol import AMENDMENTS, DEFORMITY_VARIANCE, RUN_MODELS
+from .claims.core import ACROSS_CONCLUSION, conclusion, over_seeds
+from .claims.protocol import (AMENDED, DEFORMITY_VARIANCE, PATCH_VARIANCE_CALIBRATION, ROBUSTNESS, RUN_MODELS,
+                              RUN_STRIDES, THRESHOLD_FACTORS)
 
 #: The k names of the matrix, in order (runs are also judged at Figure 10's k).
 K_NAMES = ("paper_k", "natural_k")
 #: The matrix's columns per version: every claim judged per model, from the protocol.
-CLAIMS = {version: claims.per_model(version) for version in claims.VERSIONS}
+CLAIMS = {version: claims.per_model(version) for version in claims.WRITTEN}
 #: Where a v1 claim went in v2: itself, or its parts.
 V2_OF = {c: claims.successors(c, "v1", "v2") for c in CLAIMS["v1"]}
+#: The name of the cells of a claim judged across models (1b, 2b) in :meth:`Matrix.moves`.
+ACROSS_SETS = "walks against runs"
 
 
 def protocol_sets() -> dict:
-    """{name: (trials, kind)}: every registered trial as one take, then protocol v2's run models."""
+    """{name: (trials, kind)}: every registered trial as one take, then the run models."""
     trials = registry()
     sets = {t: ((t,), trials[t].kind) for t in sorted(trials)}
     return sets | {name: (members, "run") for name, members in RUN_MODELS.items()}
 
 
 @dataclass(frozen=True)
+class Move:
+    """One verdict that moved from a version to the next, counted once: on a model (or
+    :data:`ACROSS_SETS`) at a k name, the earlier version's claim and verdict, the later
+    version's claims it became (itself or its parts) and their verdicts, and the amendments
+    of the later version that bear on them ("A1", ...)."""
+
+    set: str
+    k_name: str
+    claim: str
+    verdict: str
+    claims: tuple[str, ...]
+    verdicts: tuple[str, ...]
+    amendments: tuple[str, ...]
+
+    @property
+    def into_not_testable(self) -> bool:
+        """Every part of the later claim is "not testable" where the earlier one was judged."""
+        return all(v == claims.NOT_TESTABLE for v in self.verdicts)
+
+
+@dataclass(frozen=True)
+class Conclusion:
+    """One claim's conclusion (:data:`~paper_lib.analysis.claims.protocol.CONCLUSION_RULE`):
+    at its headline k, the conclusion a majority of the seeds give (or "unstable") with how
+    many give it, each seed's, the tally of the verdicts over the seeds (:meth:`Matrix.tally`;
+    a claim judged across models: its one verdict's), whether every perturbation gives the same
+    conclusion, and the perturbations that do not."""
+
+    claim: str
+    paper: str
+    k_name: str
+    label: str
+    agreeing: int
+    per_seed: tuple[str, ...]
+    counts: dict
+    robust: bool | None
+    changed_by: tuple[str, ...]
+
+
+@dataclass(frozen=True)
 class Matrix:
     """The protocol on several model sets: ``judged[set]`` holds one
     :class:`~paper_lib.analysis.claims.Judgement` per seed; ``stable[version][set][claim][k
-    name]`` is (verdict over the seeds, per-seed verdicts); ``members[set]`` the trials of a set."""
+    name]`` is (verdict over the seeds, per-seed verdicts); ``members[set]`` the trials of a set;
+    for the versions that check robustness, ``refits[version][set]`` is (judgements with seeds
+    5-9, judgements at 60 fps) and ``perturbed[version][set]`` the verdicts under every
+    perturbation (:func:`~paper_lib.analysis.claims.perturbed_verdicts`), on the sets the
+    version tallies."""
 
     sets: tuple[str, ...]
     members: dict
@@ -48,98 +100,216 @@ class Matrix:
     seeds: tuple[int, ...]
     judged: dict
     stable: dict
+    refits: dict = field(default_factory=dict)
+    perturbed: dict = field(default_factory=dict)
 
     def verdict(self, name: str, claim: str, k_name: str, version: str = claims.CURRENT) -> str:
         return self.stable[version][name][claim][k_name][0]
 
     def headline_sets(self, version: str = claims.CURRENT) -> tuple[str, ...]:
-        """The sets a version is tallied on: v1 every single take, v2 the walks and the run models."""
+        """The sets a version is tallied on: v1 every single take; v2 the walks and the run
+        models; later versions also every single-take run that holds at least
+        :data:`~paper_lib.analysis.claims.protocol.RUN_STRIDES` of its periods and belongs to no
+        run model."""
         single = tuple(s for s in self.sets if len(self.members[s]) == 1)
         if version == "v1":
             return single
-        return tuple(s for s in single if self.kinds[s] == "walk") + tuple(s for s in self.sets if len(self.members[s]) > 1)
+        models = tuple(s for s in self.sets if len(self.members[s]) > 1)
+        runs = ()
+        if version != "v2":
+            pooled = {t for s in models for t in self.members[s]}
+            runs = tuple(s for s in single if self.kinds[s] == "run" and s not in pooled
+                         and (self.judged[s][0].strides or 0) >= RUN_STRIDES)
+        return tuple(s for s in single if self.kinds[s] == "walk") + runs + models
 
     def single_takes(self, kind: str) -> tuple[str, ...]:
         return tuple(s for s in self.sets if len(self.members[s]) == 1 and self.kinds[s] == kind)
 
-    def cross_set(self, version: str = claims.CURRENT) -> dict:
-        """Claims 1b and 2b over the version's sets, per k name (2b) and once (1b), each judged
-        per seed and "unstable" when the seeds disagree: {claim: {k name: (verdict, per-seed
-        verdicts, first seed's Claim)}}."""
+    def _cross(self, claim: str, version: str, k_name: str, judged: dict, **thresholds) -> list:
+        """A claim judged across models, one Claim per seed of ``judged`` ({set: judgements})."""
         sets = self.headline_sets(version)
         walks = [s for s in sets if self.kinds[s] == "walk"]
         runs = [s for s in sets if self.kinds[s] == "run"]
+        entry = claims.verdict_of(claim, version)
 
-        def combine(per_seed):
-            return (*claims.unanimous(per_seed), per_seed[0])
+        def value(s, i):
+            return judged[s][i].values[version][claim][k_name]
 
-        needs_more, darker = (claims.verdict_of(c, version).judge for c in ("1b", "2b"))
-        out = {"1b": {"natural_k": combine([needs_more(
-            {s: self.judged[s][i].k["natural_k"] for s in walks},
-            {s: self.judged[s][i].k["natural_k"] for s in runs}) for i in range(len(self.seeds))])}, "2b": {}}
-        for name in K_NAMES:
-            def mean_pii(s, i):
-                return self.judged[s][i].claim("2a", name, version).figures.get("mean p_ii")
+        return [entry.judge({s: value(s, i) for s in walks}, {s: value(s, i) for s in runs}, **thresholds)
+                for i in range(len(judged[sets[0]]))]
 
-            out["2b"][name] = combine([darker(
-                {s: mean_pii(s, i) for s in walks if mean_pii(s, i) is not None},
-                {s: mean_pii(s, i) for s in runs if mean_pii(s, i) is not None}) for i in range(len(self.seeds))])
+    def _cross_names(self, claim: str, version: str) -> tuple[str, ...]:
+        r = claims.rule(version, claim)
+        return (r.headline,) if r.once else K_NAMES
+
+    def cross_set(self, version: str = claims.CURRENT) -> dict:
+        """The claims that compare models (1b, 2b) over the version's sets, at their headline k
+        (a claim judged once) or at each k name, each judged per seed and "unstable" when the
+        seeds disagree: {claim: {k name: (verdict, per-seed verdicts, first seed's Claim)}}."""
+        out = {}
+        for claim in claims.across_models(version):
+            out[claim] = {}
+            for name in self._cross_names(claim, version):
+                per_seed = self._cross(claim, version, name, self.judged)
+                out[claim][name] = (*claims.unanimous(per_seed), per_seed[0])
         return out
+
+    def cross_perturbed(self, version: str = claims.CURRENT) -> dict:
+        """The claims that compare models under every perturbation that applies to them (their
+        thresholds, seeds 5-9, 60 fps), each per seed: {claim: {k name: {perturbation: [verdict
+        per seed]}}}."""
+        out = {}
+        for claim in claims.across_models(version):
+            entry, out[claim] = claims.verdict_of(claim, version), {}
+            for name in self._cross_names(claim, version):
+                got = {claims.run.threshold_label(t, f): [c.verdict for c in self._cross(
+                       claim, version, name, self.judged, **{t: claims.scaled(v, f)})]
+                       for t, v in entry.thresholds.items() for f in THRESHOLD_FACTORS}
+                for i, label in enumerate((claims.SEEDS_LABEL, claims.FPS_LABEL)):
+                    refits = {s: r[i] for s, r in self.refits.get(version, {}).items()}
+                    if refits:
+                        got[label] = [c.verdict for c in self._cross(claim, version, name, refits)]
+                out[claim][name] = got
+        return out
+
+    def fragile(self, name: str, claim: str, k_name: str, version: str = claims.CURRENT) -> tuple[str, ...]:
+        """The perturbations that change a cell's verdict (none where robustness is not checked)."""
+        got = self.perturbed.get(version, {}).get(name, {}).get(claim, {}).get(k_name, {})
+        here = self.verdict(name, claim, k_name, version)
+        return tuple(label for label, v in got.items() if v != here)
 
     def tally(self, claim: str, k_name: str, version: str = claims.CURRENT, sets=None) -> dict:
         """How many of the version's sets (or ``sets``) give each verdict for a claim at a k
-        name; ``tested`` leaves out "not testable"."""
-        got = [self.verdict(s, claim, k_name, version) for s in (sets or self.headline_sets(version))]
+        name; ``tested`` leaves out "not testable"; where robustness is checked, ``fragile``
+        counts the tested cells a perturbation changes."""
+        sets = sets or self.headline_sets(version)
+        got = [self.verdict(s, claim, k_name, version) for s in sets]
         counts = {v: got.count(v) for v in claims.VERDICTS}
         counts["tested"] = len(got) - counts[claims.NOT_TESTABLE]
+        if version in self.perturbed:
+            counts["fragile"] = sum(1 for s, v in zip(sets, got) if v != claims.NOT_TESTABLE
+                                    and self.fragile(s, claim, k_name, version))
         return counts
 
-    def moved(self) -> list[tuple]:
-        """The cells whose verdict moved from v1 to v2, on the single takes both versions
-        judge: (set, k name, v1 claim, v1 verdict, v2 claim, v2 verdict, the amendment)."""
+    def _seed_conclusions(self, claim: str, k_name: str, version: str, verdict_of) -> tuple[str, ...]:
+        """One conclusion per seed of a per-model claim; ``verdict_of(set, seed index)`` gives a
+        cell's verdict on one seed, or None when that seed was not judged."""
+        sets = self.headline_sets(version)
         out = []
-        for s in self.headline_sets("v1"):
-            for old in self.stable["v1"][s]:
-                for new in V2_OF.get(old, (old,)):
-                    for name in K_NAMES:
-                        before, after = self.verdict(s, old, name, "v1"), self.verdict(s, new, name, "v2")
-                        if before != after:
-                            out.append((s, name, old, before, new, after, amendment_of(old, new)))
+        for i in range(len(self.seeds)):
+            verdicts = [verdict_of(s, i) for s in sets]
+            if any(v is None for v in verdicts):
+                return ()
+            out.append(conclusion(verdicts))
+        return tuple(out)
+
+    def conclusions(self, version: str = claims.CURRENT) -> tuple[Conclusion, ...]:
+        """Every claim's conclusion at its headline k, in the protocol's order, with its
+        robustness where the version checks it (a perturbation that changes the majority
+        conclusion makes it fragile)."""
+        rows = []
+        cross = self.cross_set(version)
+        cross_perturbed = self.cross_perturbed(version) if version in self.perturbed else {}
+        for r in claims.WRITTEN[version]:
+            name = r.headline
+            if r.claim in cross:
+                per_seed = tuple(ACROSS_CONCLUSION.get(v, claims.UNSTABLE) for v in cross[r.claim][name][1])
+                counts = {v: int(cross[r.claim][name][0] == v) for v in claims.VERDICTS}
+                others = {label: tuple(ACROSS_CONCLUSION[v] for v in vs)
+                          for label, vs in cross_perturbed.get(r.claim, {}).get(name, {}).items()}
+            else:
+                def cell(s, i, label=None):
+                    jd = self.judged[s][i]
+                    return jd.claims[version][r.claim][name].verdict if label is None else \
+                        jd.perturbed[r.claim][name][label]
+
+                per_seed = self._seed_conclusions(r.claim, name, version, cell)
+                counts = self.tally(r.claim, name, version)
+                others = {}
+                if version in self.perturbed:
+                    first = self.headline_sets(version)[0]
+                    for label in self.judged[first][0].perturbed.get(r.claim, {}).get(name, {}):
+                        others[label] = self._seed_conclusions(r.claim, name, version,
+                                                               lambda s, i, label=label: cell(s, i, label))
+                    for i, label in enumerate((claims.SEEDS_LABEL, claims.FPS_LABEL)):
+                        refits = self.refits.get(version, {})
+                        if refits:
+                            others[label] = self._seed_conclusions(
+                                r.claim, name, version,
+                                lambda s, j, i=i: refits[s][i][j].claims[version][r.claim][name].verdict)
+            label, agreeing = over_seeds(per_seed)
+            changed = tuple(p for p, each in others.items() if each and over_seeds(each)[0] != label)
+            rows.append(Conclusion(r.claim, r.paper, name, label, agreeing, per_seed, counts,
+                                   None if version not in self.perturbed else not changed, changed))
+        return tuple(rows)
+
+    def moves(self, earlier: str, later: str) -> list[Move]:
+        """The verdicts that moved from ``earlier`` to ``later`` on every set the matrix judges,
+        each counted once: per (set, earlier claim, k name), a claim judged once at its headline
+        k only, a claim split into parts compared with all its parts together; then the claims
+        judged across models. Each move names the amendments of ``later`` that bear on it."""
+        def credited(ids) -> tuple[str, ...]:
+            return tuple(f"A{i}" for i, a in enumerate(AMENDED[later], 1) if a.moves_cells and set(ids) & set(a.claims))
+
+        out = []
+        for s in self.sets:
+            for old in self.stable[earlier][s]:
+                new = tuple(c for c in claims.successors(old, earlier, later) if c in self.stable[later][s])
+                if not new:
+                    continue
+                once = claims.rule(earlier, old).once or any(claims.rule(later, c).once for c in new)
+                for name in ((claims.rule(later, new[0]).headline,) if once else K_NAMES):
+                    before = self.verdict(s, old, name, earlier)
+                    after = tuple(self.verdict(s, c, name, later) for c in new)
+                    if any(v != before for v in after):
+                        out.append(Move(s, name, old, before, new, after, credited((old, *new))))
+        cross_before, cross_after = self.cross_set(earlier), self.cross_set(later)
+        for old, by_k in cross_before.items():
+            if old in cross_after:
+                for name in set(by_k) & set(cross_after[old]):
+                    if by_k[name][0] != cross_after[old][name][0]:
+                        out.append(Move(ACROSS_SETS, name, old, by_k[name][0], (old,), (cross_after[old][name][0],),
+                                        credited((old,))))
         return out
 
-    def take_changes(self) -> list[tuple]:
-        """Under v2, the verdicts of each run model against those of its single takes:
-        (model, claim, k name, the model's verdict, {take: verdict}) where a take differs."""
+    def take_changes(self, version: str = claims.CURRENT) -> list[tuple]:
+        """The verdicts of each run model against those of its single takes: (model, claim,
+        k name, the model's verdict, {take: verdict}) where a take differs."""
         out = []
         for s in self.sets:
             if len(self.members[s]) < 2:
                 continue
-            for c in self.stable["v2"][s]:
+            for c in self.stable[version][s]:
                 for name in K_NAMES:
-                    mine = self.verdict(s, c, name, "v2")
-                    takes = {t: self.verdict(t, c, name, "v2") for t in self.members[s] if t in self.stable["v2"]}
+                    mine = self.verdict(s, c, name, version)
+                    takes = {t: self.verdict(t, c, name, version) for t in self.members[s] if t in self.stable[version]}
                     if any(v != mine for v in takes.values()):
                         out.append((s, c, name, mine, takes))
         return out
 
 
-def amendment_of(old: str, new: str) -> str:
-    """The amendments (A1, A2, ... in the order of the table) that bear on a v1 claim and its v2 successor."""
-    hits = [f"A{i}" for i, a in enumerate(AMENDMENTS, 1) if {old, new} & set(a.claims.replace(",", " ").split())]
-    return ", ".join(hits) or "-"
-
-
-def run(sets=None, seeds=claims.SEEDS, n_jobs=None, **params) -> Matrix:
-    """The protocol (both versions) on every set of ``sets`` ({name: (trials, kind)}, default
-    :func:`protocol_sets`), one model per set and seed, with ``MotionModel(**params)``
-    otherwise at the protocol's settings."""
+def run(sets=None, seeds=claims.SEEDS, n_jobs=None, robustness: bool = True, **params) -> Matrix:
+    """The protocol (every version in force) on every set of ``sets`` ({name: (trials, kind)},
+    default :func:`protocol_sets`), one model per set and seed, with ``MotionModel(**params)``
+    otherwise at the protocol's settings; with ``robustness``, the versions that check it
+    judged again, on the sets they tally, with seeds 5-9 and at 60 fps (the thresholds and the
+    sweep's end are moved in the first pass)."""
     sets = protocol_sets() if sets is None else sets
     names = tuple(sets)
-    work = [([load_trial(t) for t in sets[n][0]], sets[n][1]) for n in names]
-    judged = dict(zip(names, claims.judge_seeds(work, seeds, n_jobs, **params)))
+    robust = tuple(v for v in claims.VERSIONS if v in ROBUSTNESS) if robustness else ()
+    work = {n: ([load_trial(t) for t in sets[n][0]], sets[n][1]) for n in names}
+    judged = dict(zip(names, claims.judge_seeds(list(work.values()), seeds, n_jobs, perturb=bool(robust), **params)))
     stable = {v: {n: claims.across_seeds(judged[n], v) for n in names} for v in claims.VERSIONS}
-    return Matrix(names, {n: tuple(sets[n][0]) for n in names}, {n: sets[n][1] for n in names}, tuple(seeds),
-                  judged, stable)
+    matrix = Matrix(names, {n: tuple(sets[n][0]) for n in names}, {n: sets[n][1] for n in names}, tuple(seeds),
+                    judged, stable)
+    refits, perturbed = {}, {}
+    for version in robust:
+        tallied = matrix.headline_sets(version)
+        done = claims.judge_batches(claims.robustness_batches([work[n] for n in tallied], version, seeds, **params),
+                                    n_jobs)
+        refits[version] = {n: (done[0][i], done[1][i]) for i, n in enumerate(tallied)}
+        perturbed[version] = {n: claims.perturbed_verdicts(judged[n], *refits[version][n], version) for n in tallied}
+    return Matrix(names, matrix.members, matrix.kinds, tuple(seeds), judged, stable, refits, perturbed)
 
 
 def seed_spread(matrix: Matrix, name: str, claim: str, k_name: str, figure: str, version: str = claims.CURRENT):
@@ -186,14 +356,16 @@ def headline_model(name: str, claim: str, seed: int = 0, version: str = claims.C
     return m.space_.at(claims.judged_k(m, kind)[claims.protocol.headline(claim, version)], **m.settings)
 
 
-def deformity_by_patch_variance(matrix: Matrix, values=(1.0, 0.9, 0.5), seed: int = 0) -> dict:
-    """Claims 7a and 7b (v2) at the paper's k on the PDM keeping 99%, for each patch variance
-    kept: {set: {value: (7a Claim, 7b Claim)}}; v1's claim 7 is :func:`projection_by_patch_variance`."""
+def deformity_by_patch_variance(matrix: Matrix, values=PATCH_VARIANCE_CALIBRATION, seed: int = 0,
+                                version: str = claims.CURRENT) -> dict:
+    """Claims 7a and 7b of ``version`` (v2 or later) at the paper's k on the PDM keeping 99%,
+    for each patch variance kept (a calibration, never a default): {set: {value: (7a Claim,
+    7b Claim)}}; v1's claim 7 is :func:`projection_by_patch_variance`."""
     out = {}
-    for s in matrix.headline_sets("v2"):
+    for s in matrix.headline_sets(version):
         k = matrix.judged[s][matrix.seeds.index(seed)].k["paper_k"]
         space = study.space(s, random_state=seed, variance_kept=DEFORMITY_VARIANCE, k_max=3)  # as claim 7's
-        deformity, projection = (claims.verdict_of(c, "v2").judge for c in ("7a", "7b"))
+        deformity, projection = (claims.verdict_of(c, version).judge for c in ("7a", "7b"))
         out[s] = {v: (deformity(space.at(k, patch_variance_kept=v)), projection(space.at(k, patch_variance_kept=v)))
                   for v in values}
     return out

@@ -52,10 +52,11 @@ def protocol_table(rules) -> str:
                  ("claim", "the paper says", "measure", "threshold", "judged at"))
 
 
-def amendments_table(amendments) -> str:
-    """Protocol v2's amendments: what v1 said, what v2 says, the paper's sentence, why."""
-    return table([(f"A{i}", a.claims, a.v1, a.v2, a.sentence, a.why) for i, a in enumerate(amendments, 1)],
-                 ("", "claim", "v1", "v2", "the paper", "why"))
+def amendments_table(amendments, was: str = "v1", now: str = "v2") -> str:
+    """A version's amendments: what the version before said, what it says, the paper's
+    sentence, why."""
+    return table([(f"A{i}", ", ".join(a.claims), a.was, a.now, a.sentence, a.why) for i, a in enumerate(amendments, 1)],
+                 ("", "claim", was, now, "the paper", "why"))
 
 
 
@@ -169,10 +170,14 @@ def rescience_table(matrix, version: str = CURRENT) -> str:
                  ("claim", "the paper says", "headline k", "at the headline k (holds on)", "at the other k"))
 
 
-def moved_table(matrix) -> str:
-    """The cells whose verdict moved from v1 to v2 (:meth:`Matrix.moved`), with the amendment."""
-    return table([(s, n, f"{old}: {a}", f"{new}: {b}", why) for s, n, old, a, new, b, why in matrix.moved()],
-                 ("model", "k", "v1", "v2", "amendment"))
+def moved_table(matrix, earlier: str = "v1", later: str = "v2", into_not_testable: bool = False) -> str:
+    """The verdicts that moved from ``earlier`` to ``later`` (:meth:`Matrix.moves`, each cell
+    once), with the amendments that bear on them: those that stay testable, or with
+    ``into_not_testable`` those that became "not testable"."""
+    rows = [(mv.set, mv.k_name, f"{mv.claim}: {mv.verdict}",
+             "; ".join(f"{c}: {v}" for c, v in zip(mv.claims, mv.verdicts)), ", ".join(mv.amendments) or "-")
+            for mv in matrix.moves(earlier, later) if mv.into_not_testable == into_not_testable]
+    return table(rows, ("model", "k", earlier, later, "amendments"))
 
 
 def take_changes_table(matrix) -> str:
@@ -290,11 +295,14 @@ def findings(matrix, calibration) -> str:
     out.append(f"**Runs on several takes.** Of the {len(CLAIMS['v2']) * 2} (claim, k) cells of each run model, "
                + "; ".join(f"{s}: {sum(1 for c in changes if c[0] == s)} differ from one of its single takes"
                            for s in sets if len(matrix.members[s]) > 1) + ".")
-    moved = matrix.moved()
+    moves = matrix.moves("v1", "v2")
+    gone = sum(mv.into_not_testable for mv in moves)
     by = {}
-    for row in moved:
-        by[row[6]] = by.get(row[6], 0) + 1
-    out.append(f"**From v1 to v2.** {len(moved)} (single take, claim, k) cells moved: "
-               + "; ".join(f"{n} by {a}" for a, n in sorted(by.items(), key=lambda x: (-x[1], x[0]))) + " (the "
-               "amendments table).")
+    for mv in moves:
+        for a in mv.amendments or ("-",):
+            by[a] = by.get(a, 0) + 1
+    out.append(f"**From v1 to v2.** {len(moves)} (model, claim, k) cells moved, each counted once, {gone} of them into "
+               "'not testable'; the amendments they bear on: "
+               + "; ".join(f"{a} {n}" for a, n in sorted(by.items(), key=lambda x: (-x[1], x[0]))) + " (a move can bear "
+               "on more than one; the amendments table).")
     return "\n".join(f"* {line}" for line in out)

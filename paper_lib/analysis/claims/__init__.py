@@ -7,24 +7,30 @@
   support raises :class:`~.measures.NotTestable`;
 * :mod:`.core`: the judged :class:`~.core.Claim`, the registry of verdict functions under
   (version, claim id), and the helpers every version shares;
-* :mod:`.v1` and :mod:`.v2`: one verdict function per claim of each version (v2's unchanged
-  claims are v1's), applying its thresholds to the measures;
-* :mod:`.run`: every claim at each k, over several k-means seeds, on every core, and as JSON.
+* :mod:`.v1`, :mod:`.v2` and :mod:`.v3`: one verdict function per claim of each version (a
+  later version's unchanged claims are an earlier one's), applying its thresholds to the
+  measures and returning each :class:`~.core.Test` it applied;
+* :mod:`.run`: every claim at each k, over several k-means seeds, on every core, again under
+  the perturbations of the robustness check, and as JSON.
 
 The flat names here are the current version's verdicts (``claims.period_multiples`` is
 :data:`~.protocol.CURRENT`'s claim 5b); an earlier version's are
 ``claims.verdict_of("5b", "v1").judge``.
 """
 
-from . import v1, v2  # noqa: F401  (registers every version's verdicts)
+from . import v1, v2, v3  # noqa: F401  (registers every version's verdicts)
 from . import protocol
-from .core import (Claim, Finding, REGISTRY, across_models, combine, not_testable, per_model, rounded, rule, successors,
-                   verdict_of)
+from .core import (Claim, Finding, REGISTRY, Test, across_models, combine, not_testable, per_model, rounded, rule,
+                   scaled, successors, thresholds_of, verdict_of)
 from .measures import (NotTestable, calibration, chain_cycles, elbow_strength, k_enter, k_sweep, KSweep,
                        phase_matched_error, self_transitions, startup_states)
-from .protocol import (AMENDMENTS, CURRENT, ELBOW_RATIO, FAILS, FIXED, FIXED_V2, HOLDS, KINDS, NOT_TESTABLE, PARTLY,
-                       PERIOD_TOLERANCE, PROTOCOL, PROTOCOL_V1, PROTOCOL_V2, SEEDS, UNSTABLE, VERDICTS, VERSIONS)
-from .run import (ACROSS, DIAGNOSTIC, JUDGED, Judgement, across, across_seeds, judge, judge_seeds, judged_k, report,
+from .protocol import (AMENDED, AMENDMENTS, AMENDMENTS_V3, CONCLUSION_RULE, CONCLUSIONS, CURRENT, ELBOW_RATIO, FAILS,
+                       FIXED, FIXED_V2, FIXED_V3, HOLDS, KINDS, NOT_TESTABLE, PARTLY, PERIOD_TOLERANCE, PERTURBATIONS,
+                       PROTOCOL, PROTOCOL_V1, PROTOCOL_V2, PROTOCOL_V3, RESPONSE, SEEDS, UNSTABLE, VERDICTS, VERSIONS,
+                       WRITTEN)
+from . import run
+from .run import (DIAGNOSTIC, FPS_LABEL, JUDGED, SEEDS_LABEL, Judgement, across, across_seeds, common, judge,
+                  judge_batches, judge_seeds, judged_k, nearest_margin, perturbed_verdicts, report, robustness_batches,
                   summary, unanimous)
 
 
@@ -41,9 +47,12 @@ def __dir__():
     return sorted(list(globals()) + current)
 
 
-__all__ = ["Claim", "Finding", "REGISTRY", "across_models", "combine", "not_testable", "per_model", "rounded", "rule",
-           "successors", "verdict_of", "NotTestable", "calibration", "chain_cycles", "elbow_strength", "k_enter",
-           "k_sweep", "KSweep", "phase_matched_error", "self_transitions", "startup_states", "AMENDMENTS", "CURRENT",
-           "ELBOW_RATIO", "FAILS", "FIXED", "FIXED_V2", "HOLDS", "KINDS", "NOT_TESTABLE", "PARTLY", "PERIOD_TOLERANCE",
-           "PROTOCOL", "PROTOCOL_V1", "PROTOCOL_V2", "SEEDS", "UNSTABLE", "VERDICTS", "VERSIONS", "DIAGNOSTIC",
-           "ACROSS", "JUDGED", "Judgement", "across", "across_seeds", "judge", "judge_seeds", "judged_k", "report", "summary", "unanimous", "protocol"]
+__all__ = ["Claim", "Finding", "REGISTRY", "Test", "across_models", "combine", "not_testable", "per_model", "rounded",
+           "rule", "scaled", "successors", "thresholds_of", "verdict_of", "NotTestable", "calibration", "chain_cycles",
+           "elbow_strength", "k_enter", "k_sweep", "KSweep", "phase_matched_error", "self_transitions",
+           "startup_states", "AMENDED", "AMENDMENTS", "AMENDMENTS_V3", "CONCLUSION_RULE", "CONCLUSIONS", "CURRENT",
+           "ELBOW_RATIO", "FAILS", "FIXED", "FIXED_V2", "FIXED_V3", "HOLDS", "KINDS", "NOT_TESTABLE", "PARTLY",
+           "PERIOD_TOLERANCE", "PERTURBATIONS", "PROTOCOL", "PROTOCOL_V1", "PROTOCOL_V2", "PROTOCOL_V3", "RESPONSE",
+           "SEEDS", "UNSTABLE", "VERDICTS", "VERSIONS", "WRITTEN", "DIAGNOSTIC", "FPS_LABEL", "JUDGED", "SEEDS_LABEL",
+           "Judgement", "across", "across_seeds", "common", "judge", "judge_batches", "judge_seeds", "judged_k",
+           "nearest_margin", "perturbed_verdicts", "report", "robustness_batches", "summary", "unanimous", "protocol"]

@@ -4,25 +4,73 @@ functions, and the small helpers the verdicts are written with.
 Each verdict function is registered once, under (version, claim id), by its decorator
 (:func:`verdict`), which also says what the function is given (:data:`TAKES`) and supplies the
 claim's id and the paper's statement (from that version's protocol row): the function returns
-only what it found (:class:`Finding`). A measure that cannot be taken on the data (it raises
-:class:`~.measures.NotTestable`) makes the claim "not testable", with the reason; any other error
-propagates. :func:`inherit` registers an earlier version's verdict, unchanged, for a later one.
+only what it found (:class:`Finding`), with the :class:`Test` of each threshold it applied (the
+measured value, the threshold, the margin between them). The thresholds a verdict applies are
+its keyword-only parameters, their defaults the protocol's constants, so that robustness can
+judge it again with each threshold moved (:func:`thresholds_of`). A measure that cannot be
+taken on the data (it raises :class:`~.measures.NotTestable`) makes the claim "not testable",
+with the reason; any other error propagates. :func:`inherit` registers an earlier version's
+verdict, unchanged, for a later one.
 """
 
 from __future__ import annotations
 
+import inspect
+import operator
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from .measures import NotTestable
-from .protocol import CURRENT, FAILS, HOLDS, NOT_TESTABLE, PARTLY, VERSIONS
+from .protocol import (CURRENT, DOES_NOT_REPRODUCE, FAILS, HOLDS, NOT_TESTABLE, NOT_TESTABLE_HERE, PARTLY,
+                       PARTLY_REPRODUCES, REPRODUCES, UNSTABLE, WRITTEN)
 
 #: What a verdict function is given, per claim: ``"at"`` the model at the k judged; ``"sweep"``
-#: the model at its natural k, the sweep over k and the k; ``"deforming"`` the model at the k on
-#: the shape space of claim 7 (v2); ``"once"`` the model and its kind, once per model (claim 1a);
-#: ``"sets"`` the values of several models (claims 1b, 2b, judged across models).
-TAKES = ("at", "sweep", "deforming", "once", "sets")
+#: the model at its natural k, the sweep over k (to the version's end) and the k; ``"deforming"``
+#: the model at the k on the shape space of claim 7 (v2); ``"patched"`` the same with the
+#: patches of claim 7 (v3); ``"once"`` the model and its kind, once per model (claim 1a);
+#: ``"sets"`` the values of several models (claims 1b, 2b, judged across models; what it reads
+#: of each model is the decorator's ``reads``).
+TAKES = ("at", "sweep", "deforming", "patched", "once", "sets")
+
+_SENSES = {">": operator.gt, ">=": operator.ge, "<": operator.lt, "<=": operator.le}
+
+
+@dataclass(frozen=True)
+class Test:
+    """One threshold a verdict applied: ``value`` (measured) ``sense`` ``threshold`` passes.
+    ``margin`` is how far the value is on the passing side (negative: on the failing side), in
+    the value's units; ``relative`` the same as a fraction of the threshold (None at a threshold
+    of 0), which is what a threshold moved by 20% can cross. A ``fixed`` test is a condition
+    with no tolerance to move ("every start", "more walks than runs"): it is reported, and it is
+    not a verdict's margin."""
+
+    measure: str
+    value: float
+    sense: str
+    threshold: float
+    fixed: bool = False
+
+    def __post_init__(self):
+        if self.sense not in _SENSES:
+            raise ValueError(f"sense must be one of {', '.join(_SENSES)}; got {self.sense!r}")
+
+    @property
+    def passes(self) -> bool:
+        return bool(_SENSES[self.sense](self.value, self.threshold))
+
+    @property
+    def margin(self) -> float:
+        return float(self.value - self.threshold if self.sense[0] == ">" else self.threshold - self.value)
+
+    @property
+    def relative(self) -> float | None:
+        return None if self.threshold == 0 else self.margin / abs(self.threshold)
+
+    def as_json(self) -> dict:
+        return {"measure": self.measure, "value": rounded(self.value, 4), "sense": self.sense,
+                "threshold": rounded(self.threshold, 4), "margin": rounded(self.margin, 4),
+                "relative margin": rounded(self.relative, 3)}
 
 
 @dataclass(frozen=True)
@@ -35,11 +83,22 @@ class Claim:
     ours: str
     verdict: str
     figures: dict = field(default_factory=dict)
+    tests: tuple[Test, ...] = ()
 
     @property
     def found(self) -> str:
         """What was measured, or why the claim is not testable on these data."""
         return self.figures["why not testable"] if self.verdict == NOT_TESTABLE else self.ours
+
+    @property
+    def nearest(self) -> Test | None:
+        """The test nearest its threshold (the smallest relative margin; the absolute one at a
+        threshold of 0) among those with a tolerance and a measured value, or None when the
+        verdict applied none."""
+        tests = [t for t in self.tests if not t.fixed and np.isfinite(t.value)]
+        if not tests:
+            return None
+        return min(tests, key=lambda t: abs(t.relative if t.relative is not None else t.margin))
 
     def __str__(self):
         lines = [f"Claim {self.number}: {self.statement}", f"  paper:   {self.paper}", f"  ours:    {self.ours}",
@@ -55,18 +114,45 @@ class Finding:
     ours: str
     verdict: str
     figures: dict = field(default_factory=dict)
+    tests: tuple[Test, ...] = ()
 
 
 @dataclass(frozen=True)
 class Registered:
     """A verdict function as registered: the judged function (it returns a :class:`Claim`),
-    the function as written (returning a :class:`Finding`), what it takes, and whether the paper
-    states the claim for the walk only."""
+    the function as written (returning a :class:`Finding`), what it takes, whether the paper
+    states the claim for the walk only, the version and claim it is registered for, and for a
+    claim judged across models what it reads of each fitted model."""
 
     judge: object
     written: object
     takes: str
     walk_only: bool
+    version: str
+    claim: str
+    reads: object = None
+
+    @property
+    def thresholds(self) -> dict:
+        """{name: the protocol's value} of the thresholds the verdict applies (:func:`thresholds_of`)."""
+        return thresholds_of(self.written)
+
+
+def thresholds_of(written) -> dict:
+    """The keyword-only parameters of a verdict function with their defaults: the thresholds
+    it applies, each a number or a (low, high) pair."""
+    return {name: p.default for name, p in inspect.signature(written).parameters.items()
+            if p.kind is p.KEYWORD_ONLY and p.default is not p.empty}
+
+
+def scaled(value, factor: float):
+    """A threshold moved by ``factor``: a number times it; a (low, high) band its half-width
+    times it, about its centre (so that the band still holds its centre: claim 6a's 50-75%
+    still holds the paper's 63%)."""
+    if isinstance(value, tuple):
+        centre, half = (value[0] + value[1]) / 2, (value[1] - value[0]) / 2
+        return (centre - half * factor, centre + half * factor)
+    return value * factor
 
 
 REGISTRY: dict[tuple[str, str], Registered] = {}
@@ -75,7 +161,7 @@ REGISTRY: dict[tuple[str, str], Registered] = {}
 def rule(version: str, claim: str):
     """The protocol row of a claim in a version."""
     try:
-        return next(r for r in VERSIONS[version] if r.claim == claim)
+        return next(r for r in WRITTEN[version] if r.claim == claim)
     except (KeyError, StopIteration):
         raise KeyError(f"protocol {version} has no claim {claim!r}") from None
 
@@ -92,23 +178,26 @@ def _judged(version: str, claim: str, written):
             found = written(*args, **kwargs)
         except NotTestable as exc:
             return not_testable(claim, statement, str(exc))
-        return Claim(claim, statement, found.paper, found.ours, found.verdict, found.figures)
+        return Claim(claim, statement, found.paper, found.ours, found.verdict, found.figures, found.tests)
 
     judge.__name__, judge.__qualname__, judge.__doc__ = written.__name__, written.__qualname__, written.__doc__
     judge.__module__, judge.__wrapped__ = written.__module__, written
     return judge
 
 
-def verdict(version: str, claim: str, takes: str = "at", walk_only: bool = False):
+def verdict(version: str, claim: str, takes: str = "at", walk_only: bool = False, reads=None):
     """Register the decorated function as the verdict of ``claim`` in protocol ``version``;
     ``takes`` is what :func:`~.run.judge` gives it (:data:`TAKES`), ``walk_only`` that the paper
-    states the claim for the walk (another kind is not testable)."""
+    states the claim for the walk (another kind is not testable), ``reads`` (claims judged
+    across models) the value the verdict compares, read off one fitted model."""
     if takes not in TAKES:
         raise ValueError(f"takes must be one of {TAKES}; got {takes!r}")
+    if (takes == "sets") != (reads is not None):
+        raise ValueError("a claim judged across models (takes='sets') says what it reads of each model, and only it")
 
     def register(written):
         judged = _judged(version, claim, written)
-        REGISTRY[(version, claim)] = Registered(judged, written, takes, walk_only)
+        REGISTRY[(version, claim)] = Registered(judged, written, takes, walk_only, version, claim, reads)
         return judged
 
     return register
@@ -119,7 +208,8 @@ def inherit(version: str, earlier: str, *claims: str):
     from ``version``'s own protocol rows)."""
     for claim in claims:
         r = REGISTRY[(earlier, claim)]
-        REGISTRY[(version, claim)] = Registered(_judged(version, claim, r.written), r.written, r.takes, r.walk_only)
+        REGISTRY[(version, claim)] = Registered(_judged(version, claim, r.written), r.written, r.takes, r.walk_only,
+                                                version, claim, r.reads)
 
 
 def verdict_of(claim: str, version: str = CURRENT) -> Registered:
@@ -132,18 +222,18 @@ def verdict_of(claim: str, version: str = CURRENT) -> Registered:
 
 def per_model(version: str = CURRENT) -> tuple[str, ...]:
     """The claims of a version judged on each model, in the protocol's order."""
-    return tuple(r.claim for r in VERSIONS[version] if verdict_of(r.claim, version).takes != "sets")
+    return tuple(r.claim for r in WRITTEN[version] if verdict_of(r.claim, version).takes != "sets")
 
 
 def across_models(version: str = CURRENT) -> tuple[str, ...]:
     """The claims of a version judged across models (claims 1b, 2b), in the protocol's order."""
-    return tuple(r.claim for r in VERSIONS[version] if verdict_of(r.claim, version).takes == "sets")
+    return tuple(r.claim for r in WRITTEN[version] if verdict_of(r.claim, version).takes == "sets")
 
 
 def successors(claim: str, earlier: str, later: str) -> tuple[str, ...]:
     """Where a claim of ``earlier`` went in ``later``: itself, or the parts it was split into
     (v1's "3" is v2's "3a" and "3b")."""
-    ids = [r.claim for r in VERSIONS[later]]
+    ids = [r.claim for r in WRITTEN[later]]
     return (claim,) if claim in ids else tuple(c for c in ids if c.rstrip("ab") == claim)
 
 
@@ -155,3 +245,30 @@ def combine(*conditions) -> str:
 def rounded(x, nd=3):
     """``x`` rounded for the figures of a claim; None for a value that is not there."""
     return None if x is None or not np.isfinite(x) else float(np.round(x, nd))
+
+
+def conclusion(verdicts) -> str:
+    """The conclusion rule (:data:`~.protocol.CONCLUSION_RULE`) on one seed's verdicts of one
+    claim, one per model: reproduces when it holds on more than half of the models that can test
+    it, does not reproduce when it holds, or partly holds, on none of them, partly reproduces in
+    between, not testable here when none can."""
+    tested = [v for v in verdicts if v != NOT_TESTABLE]
+    if not tested:
+        return NOT_TESTABLE_HERE
+    if 2 * tested.count(HOLDS) > len(tested):
+        return REPRODUCES
+    return PARTLY_REPRODUCES if any(v in (HOLDS, PARTLY) for v in tested) else DOES_NOT_REPRODUCE
+
+
+#: The conclusion of a claim judged across models, from its one verdict (on one seed).
+ACROSS_CONCLUSION = {HOLDS: REPRODUCES, PARTLY: PARTLY_REPRODUCES, FAILS: DOES_NOT_REPRODUCE,
+                     NOT_TESTABLE: NOT_TESTABLE_HERE}
+
+
+def over_seeds(per_seed) -> tuple[str, int]:
+    """(the conclusion a majority of the seeds give, or "unstable" when none has one; how many
+    seeds give it) from one conclusion per seed."""
+    per_seed = list(per_seed)
+    best = max(set(per_seed), key=lambda c: (per_seed.count(c), c))
+    n = per_seed.count(best)
+    return (best if 2 * n > len(per_seed) else UNSTABLE), n

@@ -1,5 +1,5 @@
 """The protocol's measures: what is measured on a fitted model for each claim, before any
-threshold is applied (:mod:`.judge_v1` applies them).
+threshold is applied (the verdicts of :mod:`.v1`, :mod:`.v2` and :mod:`.v3` apply them).
 
 A measure reads the model through its face only. When the data cannot support it (no
 period, no cycle, a k outside the sweep, too few k) it raises :class:`NotTestable` with the
@@ -16,7 +16,8 @@ from ...errors import PaperLibError
 from ...method.clustering import CostCurve, natural_k
 from ...method.markov import canonical_cycle
 from ..synthesis import body_height
-from .protocol import ELBOW_WINDOW, MULTIPLE_STRIDES, PERIOD_TOLERANCE, STARTUP_SECONDS, STRIDE_FRACTION
+from .protocol import (BIN_SHARE, ELBOW_WINDOW, FRAMES_PER_CLUSTER, MULTIPLE_STRIDES, PERIOD_TOLERANCE, PHASE_BINS,
+                       SPEED_TOLERANCE, STARTUP_MAJORITY, STARTUP_SECONDS, STRIDE_FRACTION, SWEEP_FACTOR)
 
 
 class NotTestable(PaperLibError):
@@ -96,17 +97,17 @@ def self_transitions(model) -> np.ndarray:
 
 # --- claims 3 and 6: the chain's cycles and the start-up -------------------------------------------
 
-def has_startup(model) -> bool:
+def has_startup(model, seconds: float = STARTUP_SECONDS) -> bool:
     """Whether the first training motion has a start-up: its gait onset comes at least
-    :data:`~.protocol.STARTUP_SECONDS` after its first frame."""
-    return model.gait_onset() * model.frame_time_ >= STARTUP_SECONDS
+    ``seconds`` (:data:`~.protocol.STARTUP_SECONDS`) after its first frame."""
+    return model.gait_onset() * model.frame_time_ >= seconds
 
 
-def require_startup(model):
+def require_startup(model, seconds: float = STARTUP_SECONDS):
     """Raise NotTestable when the motion has no start-up."""
-    if not has_startup(model):
+    if not has_startup(model, seconds):
         raise NotTestable(f"the motion has no start-up (steady gait from {model.gait_onset() * model.frame_time_:.2f} "
-                          f"s, before {STARTUP_SECONDS:g} s)")
+                          f"s, before {seconds:g} s)")
 
 
 @dataclass(frozen=True)
@@ -132,8 +133,9 @@ def chain_cycles(model) -> tuple[ChainCycle, ...]:
     return tuple(sorted(out, key=lambda c: (-len(c.starts), -len(c.states), c.states)))
 
 
-def startup_states(walk, majority=0.5) -> tuple[int, ...]:
-    """Clusters off the cycle most of whose frames (> ``majority``) come before gait onset."""
+def startup_states(walk, majority: float = STARTUP_MAJORITY) -> tuple[int, ...]:
+    """Clusters off the cycle more than ``majority`` of whose frames (in the first take) come
+    before its gait onset."""
     onset = walk.gait_onset()
     first = walk.sequence_labels()[0]
     states = []
@@ -176,6 +178,98 @@ def starting_up(model) -> StartingUp:
                       tuple(sorted({p.dead_end for p in paths if p.dead_end is not None})))
 
 
+def _steady_phases(model, own: bool = False):
+    """(frame indices into the training frames, their phase in [0, 1)) of every frame from
+    each sequence's gait onset on, phase 0 at the onset, one period per stride: the data's
+    period, or with ``own`` each sequence's own (the data's where a sequence shows none)."""
+    P = model.data_period_frames_
+    periods = model.sequence_periods() if own else [P] * len(model.sequence_lengths_)
+    idx, phase, start = [], [], 0
+    for s, (n, own_p) in enumerate(zip(model.sequence_lengths_, periods)):
+        onset = min(model.gait_onset(s), n - 1)
+        f = np.arange(onset, n)
+        p = own_p or P
+        idx.append(start + f)
+        phase.append(((f - onset) % p) / p)
+        start += n
+    return np.concatenate(idx), np.concatenate(phase)
+
+
+def stride_coverage(model, states, bins: int = PHASE_BINS, bin_share: float = BIN_SHARE) -> float:
+    """The share of a stride's ``bins`` phase bins (each take's own period, from gait onset on)
+    in which more than ``bin_share`` of the steady frames lie in one of the clusters ``states``
+    (claim 3, v3): how much of the stride a cycle through those clusters passes. A bin no steady
+    frame falls in is not covered."""
+    require_period(model)
+    idx, phase = _steady_phases(model, own=True)
+    on = np.isin(model.labels_[idx], list(states))
+    b = np.minimum((phase * bins).astype(int), bins - 1)
+    frames, inside = np.bincount(b, minlength=bins), np.bincount(b, weights=on, minlength=bins)
+    return float(np.mean(inside > bin_share * np.maximum(frames, 1)))
+
+
+@dataclass(frozen=True)
+class Settling:
+    """Claim 3's measures (v3) on one model: every cycle with the share of the stride its
+    clusters cover, the walks from every start, and where each start-up cluster's walk goes."""
+
+    cycles: tuple[ChainCycle, ...]
+    coverage: tuple[float, ...]  # per cycle, :func:`stride_coverage`
+    starts: int
+    dead_ends: tuple[int, ...]
+    startup: tuple[int, ...]
+    to_cycle: dict  # start-up cluster -> (frames played before its cycle, that cycle's states or None, transitions)
+
+    def stride_cycles(self, coverage: float) -> tuple:
+        """The cycles (their states) whose coverage reaches ``coverage``."""
+        return tuple(c.states for c, v in zip(self.cycles, self.coverage) if v >= coverage)
+
+
+def settling(model, bin_share: float = BIN_SHARE, majority: float = STARTUP_MAJORITY) -> Settling:
+    """Every cycle of the model's chain with its stride coverage, and the argmax walks of the
+    start-up clusters, each cluster held for its expected visit 1 / (1 - p_ii) as the playback
+    holds it (claim 3, v3)."""
+    require_period(model)
+    cycles = chain_cycles(model)
+    p = np.diag(model.transitions_)
+    dwell = np.where(p < 1, 1 / np.maximum(1 - p, 1e-300), np.inf)
+    walks = {}
+    for s in startup_states(model, majority):
+        path = model.path_from(s)
+        walks[s] = (float(dwell[list(path.transient)].sum()), canonical_cycle(path.cycle) if path.cycle else None,
+                    len(path.transient))
+    paths = model.paths()
+    return Settling(cycles, tuple(stride_coverage(model, c.states, bin_share=bin_share) for c in cycles), len(paths),
+                    tuple(sorted({q.dead_end for q in paths if q.dead_end is not None})), tuple(walks), walks)
+
+
+def startup_enrichment(walk, majority: float = STARTUP_MAJORITY) -> tuple[float, float, tuple[int, ...]]:
+    """(the share of the first take's start-up frames, before its gait onset, that lie in
+    off-cycle clusters; the share of its steady frames that do; the start-up clusters) (claim 6b, v3)."""
+    onset = walk.gait_onset()
+    first = walk.sequence_labels()[0]
+    off = ~np.isin(first, list(set(walk.cycle_)))
+    before = np.arange(len(first)) < onset
+    if not before.any() or before.all():
+        raise NotTestable("the first take has no start-up frames or no steady ones")
+    return float(off[before].mean()), float(off[~before].mean()), startup_states(walk, majority)
+
+
+def take_periods(model) -> list[int]:
+    """The periods of the training sequences that show one (claims 4 and 5b, v3)."""
+    return [p for p in model.sequence_periods() if p is not None]
+
+
+def require_fixed_speed(model, tolerance: float = SPEED_TOLERANCE):
+    """Raise NotTestable when the model's takes have own periods differing by more than
+    ``tolerance`` (the paper's "for fixed speeds of motion"): one pooled period then stands
+    for two speeds."""
+    periods = take_periods(model)
+    if len(periods) > 1 and max(periods) / min(periods) - 1 > tolerance:
+        raise NotTestable(f"the takes' own periods ({', '.join(map(str, periods))} frames) differ by more than "
+                          f"{tolerance:.0%}: not one fixed speed")
+
+
 # --- claims 4 and 5: one sweep over k ---------------------------------------------------------
 
 def key_frame_spacing(model) -> float:
@@ -202,10 +296,22 @@ class KSweep:
         """Model period / data period."""
         return 1 + self.period_error
 
+    def upto(self, k_max: int) -> "KSweep":
+        """The sweep's k up to ``k_max``."""
+        keep = self.ks <= k_max
+        return KSweep(self.ks[keep], self.period_error[keep], self.spacing_cv[keep], self.cycle_length[keep])
+
 
 def sweep_range(model) -> range:
     """k = 2..k_max of the model's cost curve (fewer when the motion has fewer frames)."""
     return range(2, min(int(model.cost_curve_.ks[-1]), model.n_frames_ - 1) + 1)
+
+
+def sweep_end(model, k: int, factor: float = 1.0) -> int:
+    """Where the sweep of claims 4 and 5 ends above a reference k (v3): :data:`~.protocol.SWEEP_FACTOR`
+    x k, at most one cluster per :data:`~.protocol.FRAMES_PER_CLUSTER` training frames, times
+    ``factor`` (the robustness perturbation of the sweep's end)."""
+    return int(min(SWEEP_FACTOR * k, model.n_frames_ // FRAMES_PER_CLUSTER) * factor)
 
 
 def k_sweep(model, ks=None) -> KSweep:
@@ -253,20 +359,6 @@ def period_error_at(sweep: KSweep, k: int) -> float:
 
 
 # --- claim 7: interpolation and projection -----------------------------------------------------
-
-def _steady_phases(model):
-    """(frame indices into the training frames, their phase in [0, 1)) of every frame from
-    each sequence's gait onset on, phase 0 at the onset, one data period per stride."""
-    P = model.data_period_frames_
-    idx, phase, start = [], [], 0
-    for s, n in enumerate(model.sequence_lengths_):
-        onset = min(model.gait_onset(s), n - 1)
-        f = np.arange(onset, n)
-        idx.append(start + f)
-        phase.append(((f - onset) % P) / P)
-        start += n
-    return np.concatenate(idx), np.concatenate(phase)
-
 
 def phase_matched_error(model, *played) -> list[float]:
     """For each played cycle B (rows at times 0..len(B)-1): the mean joint distance from the
@@ -325,17 +417,28 @@ class Deformity:
     n_modes: int  # modes of the linear PDM (a patch keeping all of them is a box: projection only clips)
 
 
+def _between_key_frames(model):
+    """One cycle played with straight lines between its key frames (no projection): (the
+    frames that are not key frames, each one's (key frame before, key frame after, weight of the
+    one after))."""
+    require_period(model, cycle=True)
+    played = model.synthesize(project=False)
+    knots = np.concatenate([[0.0], np.cumsum(model.cycle_dwell_times())])
+    t = np.arange(len(played))
+    between = ~np.isclose(t[:, None], knots[None], atol=1e-9).any(axis=1)
+    if not between.any():
+        raise NotTestable("the played cycle has no frame between its key frames")
+    t = np.mod(t[between], knots[-1])  # as the playback wraps time round the cycle
+    before = np.searchsorted(knots, t, side="right") - 1
+    weight = (t - knots[before]) / (knots[before + 1] - knots[before])
+    return played[between], (before, (before + 1) % (len(knots) - 1), weight)
+
+
 def interpolation_deformity(model) -> Deformity:
     """One cycle played with straight lines between its key frames (no projection): the
     key frames' deformity against that of the frames between them, and the latter after
     projection (claim 7, v2)."""
-    require_period(model, cycle=True)
-    played = model.synthesize(project=False)
-    knots = np.concatenate([[0.0], np.cumsum(model.cycle_dwell_times())])
-    between = ~np.isclose(np.arange(len(played))[:, None], knots[None], atol=1e-9).any(axis=1)
-    if not between.any():
-        raise NotTestable("the played cycle has no frame between its key frames")
-    B = played[between]
+    B, _ = _between_key_frames(model)
     projected = model.closest_allowable(B)[0]
     extent = float(np.ptp(model.reduced_, axis=0).max())
     return Deformity(float(model.bone_length_error(model.poses(model.key_frames())).mean()),
@@ -343,3 +446,42 @@ def interpolation_deformity(model) -> Deformity:
                      float(model.bone_length_error(model.poses(projected)).mean()),
                      float(model.distance_to_model(B).mean() / extent),
                      float(np.mean([len(p.eigenvalues) for p in model.patches_])), model.n_modes_)
+
+
+@dataclass(frozen=True)
+class BlendedDeformity:
+    """Claim 7's measures (v3) on one played cycle: each frame between two key frames against
+    the blend of those key frames' bone-length errors at its position."""
+
+    interpolated: float  # mean bone-length error of the frames between key frames (straight lines)
+    blend: float  # mean, over the same frames, of (1 - w) e(before) + w e(after): the line's own weights
+    projected: float  # of those frames after projection onto the closest allowable shape
+    key: float  # plain mean over the key frames (v2's baseline; reported)
+    distance: float  # mean distance of the frames to the allowable space, of the data's extent (reported)
+    local_modes: float  # mean local modes kept per patch
+    n_modes: int  # modes of the linear PDM
+
+    @property
+    def ratio(self) -> float:
+        """Interpolated over blend: above 1 when interpolation deforms more than its key frames."""
+        return self.interpolated / self.blend
+
+    @property
+    def reduction(self) -> float:
+        """Projected over interpolated: below 1 when projection reduces the deformity."""
+        return self.projected / self.interpolated
+
+
+def blended_deformity(model) -> BlendedDeformity:
+    """Claim 7a and 7b's measures (v3): the frames of one played cycle between its key frames,
+    their bone-length error against the blend of their two key frames' errors at their
+    position, and after projection."""
+    B, (before, after, w) = _between_key_frames(model)
+    key = model.bone_length_error(model.poses(model.key_frames()))
+    projected = model.closest_allowable(B)[0]
+    extent = float(np.ptp(model.reduced_, axis=0).max())
+    return BlendedDeformity(float(model.bone_length_error(model.poses(B)).mean()),
+                            float(np.mean((1 - w) * key[before] + w * key[after])),
+                            float(model.bone_length_error(model.poses(projected)).mean()), float(key.mean()),
+                            float(model.distance_to_model(B).mean() / extent),
+                            float(np.mean([len(p.eigenvalues) for p in model.patches_])), model.n_modes_)

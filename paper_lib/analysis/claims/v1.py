@@ -8,9 +8,9 @@ import numpy as np
 
 from ... import paper
 from . import measures as m
-from .core import Finding, combine, rounded, verdict
-from .protocol import (CYCLE_SHARE, DOMINANT, ELBOW_RATIO, FAILS, HOLDS, K_TOLERANCE, MULTIPLE_TOLERANCE, PARTLY,
-                       PERIOD_TOLERANCE, QUICKLY, REDUCTION, SPACING_MIN_K, SPACING_P, SWEEP_K_MAX)
+from .core import Finding, Test, combine, rounded, verdict
+from .protocol import (CYCLE_SHARE, DOMINANT, ELBOW_RATIO, FAILS, HOLDS, K_TOLERANCE, MULTIPLE_TOLERANCE, PAIR_MAJORITY,
+                       PARTLY, PERIOD_TOLERANCE, QUICKLY, REDUCTION, SPACING_MIN_K, SPACING_P, SWEEP_K_MAX)
 
 
 # --- claim 1 ------------------------------------------------------------------------------------
@@ -37,7 +37,20 @@ def natural_k_of(model, kind: str) -> Finding:
                   "natural k (our rule)": int(curve.natural_k)})
 
 
-@verdict("v1", "1b", takes="sets")
+def natural_k(model) -> int:
+    """What claim 1b (v1, v2) compares: the model's natural k by our rule."""
+    return int(model.natural_k_)
+
+
+def mean_self_transition(model) -> float | None:
+    """What claim 2b compares: the model's mean p_ii (claim 2a's measure); None when no state is left."""
+    try:
+        return float(m.self_transitions(model).mean())
+    except m.NotTestable:
+        return None
+
+
+@verdict("v1", "1b", takes="sets", reads=natural_k)
 def walk_needs_more(walk_k: dict, run_k: dict) -> Finding:
     """Claim 1b across trials: ``walk_k`` and ``run_k`` map trial to natural k."""
     if not walk_k or not run_k:
@@ -53,27 +66,31 @@ def walk_needs_more(walk_k: dict, run_k: dict) -> Finding:
 # --- claim 2 ------------------------------------------------------------------------------------
 
 @verdict("v1", "2a", takes="at")
-def dominance(model) -> Finding:
+def dominance(model, *, dominant=DOMINANT) -> Finding:
     """Claim 2a on one model."""
     d = m.self_transitions(model)
-    verdict = HOLDS if d.min() > DOMINANT else PARTLY if d.mean() > DOMINANT else FAILS
+    tests = (Test("min p_ii", float(d.min()), ">", dominant), Test("mean p_ii", float(d.mean()), ">", dominant))
+    verdict = HOLDS if tests[0].passes else PARTLY if tests[1].passes else FAILS
     return Finding("strong diagonal",
                  f"mean p_ii {d.mean():.3f}, min {d.min():.3f} (k = {model.n_clusters_})", verdict,
                  {"mean p_ii": rounded(d.mean()), "min p_ii": rounded(d.min()),
                   "mean frames per visit 1/(1-p_ii)": rounded(np.mean(1 / (1 - d)), 2),
-                  "dead ends (left out)": list(m.never_left(model))})
+                  "dead ends (left out)": list(m.never_left(model))}, tests)
 
 
-@verdict("v1", "2b", takes="sets")
-def walk_darker(walks: dict, runs: dict) -> Finding:
-    """Claim 2b across trials: ``walks``/``runs`` map trial to its mean p_ii (see :func:`dominance`)."""
+@verdict("v1", "2b", takes="sets", reads=mean_self_transition)
+def walk_darker(walks: dict, runs: dict, *, majority=PAIR_MAJORITY) -> Finding:
+    """Claim 2b across trials: ``walks``/``runs`` map trial to its mean p_ii (see :func:`dominance`;
+    a model without one is left out)."""
+    walks, runs = ({n: v for n, v in d.items() if v is not None} for d in (walks, runs))
     if not walks or not runs:
         raise m.NotTestable("needs at least one walk and one run")
     pairs = [walks[w] > runs[r] for w in walks for r in runs]
-    verdict = HOLDS if all(pairs) else PARTLY if np.mean(pairs) > 0.5 else FAILS
+    share = Test("share of (walk, run) pairs with the walk higher", float(np.mean(pairs)), ">", majority)
+    verdict = HOLDS if all(pairs) else PARTLY if share.passes else FAILS
     return Finding("darker for the walk",
                  f"walk higher in {sum(pairs)} of {len(pairs)} (walk, run) pairs", verdict,
-                 {"mean p_ii, walks": walks, "mean p_ii, runs": runs})
+                 {"mean p_ii, walks": walks, "mean p_ii, runs": runs}, (share,))
 
 
 # --- claim 3 ------------------------------------------------------------------------------------
@@ -114,7 +131,7 @@ def period_at(model, sweep: m.KSweep, k: int) -> Finding:
 
 
 @verdict("v1", "5a", takes="sweep")
-def uneven_spacing(model, sweep: m.KSweep, k: int) -> Finding:
+def uneven_spacing(model, sweep: m.KSweep, k: int, *, spacing_p=SPACING_P) -> Finding:
     """Claim 5a above k."""
     m.require_period(model)
     sel = (sweep.ks > k) & np.isfinite(sweep.spacing_cv)
@@ -125,11 +142,12 @@ def uneven_spacing(model, sweep: m.KSweep, k: int) -> Finding:
 
     res = spearmanr(sweep.ks[sel], sweep.spacing_cv[sel], alternative="greater")
     rho, p = float(res.statistic), float(res.pvalue)
-    verdict = HOLDS if rho > 0 and p < SPACING_P else FAILS
+    tests = (Test("Spearman rho", rho, ">", 0.0), Test("one-sided p", p, "<", spacing_p))
+    verdict = HOLDS if all(t.passes for t in tests) else FAILS
     return Finding("jerky above the natural k",
                  f"Spearman rho {rho:+.2f} (p = {p:.2f}) over k = {sweep.ks[sel][0]}..{sweep.ks[sel][-1]}", verdict,
                  {"rho": rounded(rho, 2), "p": rounded(p, 3), "k": sweep.ks[sel].tolist(),
-                  "spacing CV": [rounded(c, 2) for c in sweep.spacing_cv[sel]]})
+                  "spacing CV": [rounded(c, 2) for c in sweep.spacing_cv[sel]]}, tests)
 
 
 def multiples_above(sweep: m.KSweep, k: int, end_note: str = "", extra: dict | None = None) -> Finding:

@@ -8,7 +8,7 @@ import numpy as np
 
 from ... import paper
 from . import measures as m
-from .core import Finding, combine, inherit, rounded, verdict
+from .core import Finding, Test, combine, inherit, rounded, verdict
 from .protocol import (CYCLE_SHARE, ELBOW_RATIO, FAILS, HOLDS, K_TOLERANCE, OUTSIDE, PARTLY, PERIOD_TOLERANCE, QUICKLY,
                        REDUCTION)
 from .v1 import multiples_above
@@ -17,25 +17,28 @@ inherit("v2", "v1", "1b", "2a", "2b", "5a")
 
 
 @verdict("v2", "1a", takes="once")
-def natural_k_of(model, kind: str) -> Finding:
+def natural_k_of(model, kind: str, *, elbow_ratio=ELBOW_RATIO, k_tolerance=K_TOLERANCE) -> Finding:
     """Claim 1a (v2): is there an elbow within 20% of the paper's k, elsewhere, or none?"""
     target = paper.CLUSTERS[kind]
     curve = model.cost_curve_
     ks, e = m.elbow_strength(curve)
     if not len(ks):
         raise m.NotTestable(f"the cost curve (k = 1..{curve.ks[-1]}) is too short for the elbow windows")
-    elbows = ks[e >= ELBOW_RATIO]
-    band = [int(k) for k in elbows if abs(k - target) <= K_TOLERANCE * target]
-    covered = ks[(ks >= target * (1 - K_TOLERANCE)) & (ks <= target * (1 + K_TOLERANCE))]
+    elbows = ks[e >= elbow_ratio]
+    in_band = np.abs(ks - target) <= k_tolerance * target
+    band = [int(k) for k in elbows if abs(k - target) <= k_tolerance * target]
+    covered = ks[(ks >= target * (1 - k_tolerance)) & (ks <= target * (1 + k_tolerance))]
+    tests = (Test(f"largest E within {k_tolerance:.0%} of k = {target}", float(e[in_band].max()) if in_band.any()
+                  else float("nan"), ">=", elbow_ratio), Test("largest E anywhere", float(e.max()), ">=", elbow_ratio))
     verdict = HOLDS if band else PARTLY if len(elbows) else FAILS
     cal = m.calibration(curve, target)
     return Finding(str(target),
-                 f"{len(elbows)} elbow(s) (E >= {ELBOW_RATIO:g}) over k = {ks[0]}..{ks[-1]}, {len(band)} within "
-                 f"{K_TOLERANCE:.0%} of {target}; largest E {e.max():.2f} at k = {int(ks[np.argmax(e)])}", verdict,
+                 f"{len(elbows)} elbow(s) (E >= {elbow_ratio:g}) over k = {ks[0]}..{ks[-1]}, {len(band)} within "
+                 f"{k_tolerance:.0%} of {target}; largest E {e.max():.2f} at k = {int(ks[np.argmax(e)])}", verdict,
                  {"elbows at k": [int(k) for k in elbows], "largest elbow strength": rounded(e.max(), 2),
                   "at k": int(ks[np.argmax(e)]), "band measured": [int(covered[0]), int(covered[-1])] if len(covered)
                   else None, f"tolerance giving k = {target}": None if cal is None else [rounded(c, 5) for c in cal],
-                  "natural k (our rule)": int(curve.natural_k)})
+                  "natural k (our rule)": int(curve.natural_k)}, tests)
 
 
 @verdict("v2", "3a", takes="at")
