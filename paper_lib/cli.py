@@ -50,7 +50,7 @@ def _claims(args):
     seeds = range(args.seed, args.seed + args.seeds)
     if not args.json:
         print(f"judging claims 1-7 by protocol {args.protocol} on {len(seeds)} k-means seed(s)...", flush=True)
-    result = claims.report(args.motions, motions, kind, seeds, args.protocol, **_params(args))
+    result = claims.report(args.motions, motions, kind, seeds, args.protocol, args.robustness, **_params(args))
     if args.json:
         print(strict_json(result))
         return
@@ -58,8 +58,10 @@ def _claims(args):
           f"paper's k {result['paper_k']}")
     for c in result["claims"]:
         v = c["verdicts"]
+        robust = c.get("robust", {}).get(c["headline"])
+        mark = "" if robust is None else " (robust)" if robust else " (fragile)"
         print(f"claim {c['id']:<3} paper's k: {v.get('paper_k', '-'):<14} natural k: {v['natural_k']:<14} "
-              f"{c['statement']}")
+              f"{c['statement']}{mark}")
     for warning in result["warnings"]:
         print(f"warning: {warning}")
 
@@ -189,6 +191,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help=f"the version of the claims protocol to judge by (default {CURRENT}, the current one)")
     p.add_argument("--seeds", type=int, default=5, help="k-means seeds from --seed on; a verdict that differs "
                                                         "between them is 'unstable' (default 5)")
+    p.add_argument("--no-robustness", dest="robustness", action="store_false",
+                   help="skip the robustness check (each verdict judged again with every threshold x0.8 and x1.2, the "
+                        "sweep's end shortened, at 60 fps and with seeds 5-9): about a third of the time")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_claims)
 

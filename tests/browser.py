@@ -167,7 +167,8 @@ def _serve(folder: Path):
 
 def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
     """Every page of a built site in Chromium. Returns per page its console errors, failed
-    requests, requests to any other host and unloaded images; per 3D viewer the standard
+    requests, requests to any other host, unloaded images and the lines of its text that are a
+    Markdown table left unrendered (:func:`raw_table_lines`); per 3D viewer the standard
     deviation of its canvas's pixels; and where the two screenshots went."""
     from playwright.sync_api import sync_playwright
 
@@ -195,7 +196,8 @@ def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
                 page.on("request", lambda r: None if r.url.startswith((base, "data:", "blob:", "about:"))
                         else got["outside"].append(r.url))
                 for name in pages + viewers:
-                    got = seen["pages"].setdefault(name, {"console": [], "failed": [], "outside": [], "images": []})
+                    got = seen["pages"].setdefault(name, {"console": [], "failed": [], "outside": [], "images": [],
+                                                          "raw tables": []})
                     page.goto(base + name, wait_until="load")
                     if name in viewers:
                         canvas = page.locator("canvas").first
@@ -206,6 +208,7 @@ def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
                         if name.endswith("patches_walk.html"):
                             page.screenshot(path=str(screenshots / SCREENSHOTS["viewer"]))
                     else:
+                        got["raw tables"] = raw_table_lines(page.inner_text("body"))
                         got["images"] = page.eval_on_selector_all(
                             "img", "imgs => imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src)")
                         if name == "index.html":
@@ -237,6 +240,32 @@ class _Links(HTMLParser):
         for key in ("href", "src"):
             if tag in ("a", "img", "link", "script", "iframe") and attrs.get(key):
                 self.links.append(attrs[key])
+
+
+#: A line a reader sees as Markdown table source: "| a | b |" or its rule "|---|---|".
+RAW_TABLE = re.compile(r"^\s*\|.*\|\s*$")
+
+
+def raw_table_lines(text: str) -> list[str]:
+    """The lines of a page's visible text that are a Markdown table's source: a table the site
+    failed to render (a code block that shows one on purpose would be caught too: there is none)."""
+    return [line.strip() for line in text.splitlines() if RAW_TABLE.match(line)]
+
+
+def raw_tables(folder: Path) -> list[str]:
+    """'page: line' for every raw Markdown table line in the text of a built site's pages (the
+    HTML without its tags, outside ``<pre>``), without a browser."""
+    import html as _html
+
+    found = []
+    for page in sorted(folder.rglob("*.html")):
+        if page.match("viewers/*") or page.match("_static/*"):
+            continue
+        body = re.sub(r"<pre\b.*?</pre>", "", page.read_text(errors="replace"), flags=re.S)
+        body = re.sub(r"<(script|style)\b.*?</\1>", "", body, flags=re.S)
+        text = _html.unescape(re.sub(r"<[^>]+>", "", body))
+        found += [f"{page.relative_to(folder)}: {line}" for line in raw_table_lines(text)]
+    return found
 
 
 def broken_links(folder: Path) -> list[str]:

@@ -6,7 +6,7 @@ import pytest
 from paper_lib.analysis import claims
 from paper_lib.analysis.claims import CURRENT, FAILS, HOLDS, NOT_TESTABLE, PARTLY, core
 from paper_lib.analysis.claims.protocol import WRITTEN
-from paper_lib.analysis.claims import v1, v2
+from paper_lib.analysis.claims import v1, v2, v3
 
 from claims_fixtures import Toy, loop
 
@@ -35,9 +35,11 @@ def test_the_registration_supplies_the_id_and_the_statement():
 
 
 def test_the_flat_names_are_the_current_versions_verdicts():
-    assert CURRENT == "v2"
-    assert claims.period_multiples is claims.verdict_of("5b", CURRENT).judge is v2.period_multiples
-    assert claims.natural_k_of is v2.natural_k_of and claims.dominance is claims.verdict_of("2a", CURRENT).judge
+    assert CURRENT == "v3"
+    assert claims.period_multiples is claims.verdict_of("5b", CURRENT).judge is v3.period_multiples
+    assert claims.natural_k_of is claims.verdict_of("1a", CURRENT).judge
+    assert claims.verdict_of("1a", CURRENT).written is claims.verdict_of("1a", "v2").written  # v3 inherits v2's
+    assert claims.dominance is claims.verdict_of("2a", CURRENT).judge
     with pytest.raises(AttributeError):
         claims.self_starting  # v1's claim 3 only
     assert "period_multiples" in dir(claims)

@@ -14,11 +14,11 @@ def judgement(verdict):
 
 
 def test_a_verdict_that_differs_between_seeds_is_unstable():
-    stable = claims.across_seeds([judgement(HOLDS)] * 3)
+    stable = claims.across_seeds([judgement(HOLDS)] * 3, "v2")
     assert stable["2a"]["paper_k"] == (HOLDS, [HOLDS] * 3)
-    mixed = claims.across_seeds([judgement(HOLDS), judgement(PARTLY), judgement(HOLDS)])
+    mixed = claims.across_seeds([judgement(HOLDS), judgement(PARTLY), judgement(HOLDS)], "v2")
     assert mixed["2a"]["natural_k"] == (UNSTABLE, [HOLDS, PARTLY, HOLDS])
-    row = claims.summary([judgement(HOLDS), judgement(NOT_TESTABLE)])[0]
+    row = claims.summary([judgement(HOLDS), judgement(NOT_TESTABLE)], "v2")[0]
     assert row["verdicts"] == {"paper_k": UNSTABLE, "natural_k": UNSTABLE}
     assert (row["id"], row["number"], row["part"], row["headline"]) == ("2a", 2, "a", "paper_k")
 

@@ -30,7 +30,7 @@ def test_tally_counts_stable_verdicts_and_leaves_out_the_untestable():
                 "r": [judgement(8, 0.8, HOLDS), judgement(8, 0.8, FAILS)],
                 "g": [judgement(5, 0.8, NOT_TESTABLE), judgement(5, 0.8, NOT_TESTABLE)]},
                {"w": "walk", "r": "run", "g": "walk"})
-    assert m.verdict("r", "2a", "paper_k") == UNSTABLE
+    assert m.verdict("r", "2a", "paper_k", "v2") == UNSTABLE
     t = m.tally("2a", "paper_k", "v1")  # v1: every single take
     assert (t["holds"], t["unstable"], t["not testable"], t["tested"]) == (1, 1, 1, 2)
     assert m.tally("2a", "natural_k", "v1")["holds"] == 3
@@ -43,7 +43,7 @@ def test_v2_tallies_the_walks_and_the_run_models_only():
                {"w": ("w",), "r1": ("r1",), "r2": ("r2",), "r1+r2": ("r1", "r2")})
     assert m.headline_sets("v1") == ("w", "r1", "r2") and m.headline_sets("v2") == ("w", "r1+r2")
     assert m.tally("2a", "paper_k", "v2")["holds"] == 2 and m.tally("2a", "paper_k", "v1")["holds"] == 1
-    (change,) = [c for c in m.take_changes() if c[2] == "paper_k"]
+    (change,) = [c for c in m.take_changes("v2") if c[2] == "paper_k"]
     assert change == ("r1+r2", "2a", "paper_k", HOLDS, {"r1": FAILS, "r2": FAILS})
 
 
@@ -153,3 +153,20 @@ def test_v3_tallies_a_long_single_run_and_concludes_seed_by_seed():
 def test_a_conclusion_without_a_majority_of_seeds_is_unstable():
     assert over_seeds(["reproduces", "does not reproduce", "partly reproduces"]) == (UNSTABLE, 1)
     assert over_seeds(["reproduces", "reproduces", "partly reproduces"]) == ("reproduces", 2)
+
+
+def test_the_conclusion_names_each_claim_under_its_label_with_its_robustness():
+    from paper_lib.present import conclusion
+
+    judged = {"w": [v3_judgement({"7a": FAILS, "1a": FAILS})] * 3,
+              "r": [v3_judgement({"7a": FAILS, "1a": FAILS}, {"4": {"tolerance x0.8": FAILS}}, elbow_k=10, pii=0.8)] * 3}
+    refits = {s: (j, j) for s, j in judged.items()}
+    m = v3_matrix(judged, {"w": "walk", "r": "run"}, {"w": ("w",), "r": ("r",)}, refits)
+    text = conclusion.conclusion(m, "v3")
+    lead, bullets = text.split("\n\n")[:2]
+    assert "on 2 models" in lead and "1 walks, 1 runs" in lead and "2 of 2 show no elbow" in lead
+    reproduces = next(b for b in bullets.splitlines() if b.startswith("* **Reproduces**"))
+    assert "4 (" in reproduces and "fragile: tolerance x0.8" in reproduces  # 1 of 2 holds under it: partly
+    assert "7a (" in next(b for b in bullets.splitlines() if b.startswith("* **Does not reproduce**"))
+    table = text.split("\n\n")[-1].splitlines()
+    assert table[0].startswith("| claim | the paper says |") and len(table) == 2 + len(claims.WRITTEN["v3"])

@@ -80,7 +80,7 @@ def test_plain_fit_says_when_a_reference_pose_was_left_out():
 ALLOWED = {"holds", "partly", "does not hold", "unstable", "not testable"}
 
 
-V2_IDS = ["1a", "2a", "3a", "3b", "4", "5a", "5b", "6a", "6b", "7a", "7b"]
+V3_IDS = ["1a", "2a", "3a", "3b", "4", "5a", "5b", "6a", "6b", "7a", "7b"]
 
 
 def test_claims_json_at_both_k_over_seeds():
@@ -88,40 +88,48 @@ def test_claims_json_at_both_k_over_seeds():
     assert out.returncode == 0, out.stderr
     result = strict_json(out.stdout)
     assert result["kind"] == "run" and result["paper_k"] == 25 and result["natural_k"] == 9
-    assert result["protocol"] == "v2" and result["seeds"] == [0, 1] and len(result["natural_k_per_seed"]) == 2
+    assert result["protocol"] == "v3" and result["seeds"] == [0, 1] and len(result["natural_k_per_seed"]) == 2
+    assert len(result["perturbations"]) == 4  # thresholds, the sweep's end, 60 fps, seeds 5-9
     assert result["judged_at"] == {"paper_k": 25, "natural_k": 9, "figure_10_k": 15}
-    assert [c["id"] for c in result["claims"]] == V2_IDS
+    assert [c["id"] for c in result["claims"]] == V3_IDS
     assert sorted({c["number"] for c in result["claims"]}) == list(range(1, 8))
     for claim in result["claims"]:
         assert {"paper_k", "natural_k"} <= set(claim["verdicts"]) == set(claim["figures"]) == set(claim["per_seed"])
         assert set(claim["verdicts"].values()) <= ALLOWED and claim["headline"] in claim["verdicts"]
         for key, each in claim["per_seed"].items():  # one verdict per seed, "unstable" when they differ
             assert len(each) == 2 and claim["verdicts"][key] == (each[0] if each[0] == each[1] else "unstable")
+        assert set(claim["margin"]) == set(claim["robust"]) == set(claim["verdicts"])  # keyed like the verdicts
+        for key, margin in claim["margin"].items():
+            if margin is not None:  # the test nearest its threshold, on the passing side when it passes
+                assert {"measure", "value", "threshold", "margin", "seed"} <= set(margin) and margin["seed"] in (0, 1)
     by_id = {c["id"]: c for c in result["claims"]}
     assert by_id["6a"]["verdicts"]["natural_k"] == "not testable"  # claim 6 is the walk's
     assert "holds 1.71 of its periods" in by_id["5b"]["figures"]["natural_k"]  # too short for a multiple
     assert "no start-up" in by_id["3b"]["figures"]["paper_k"]
     v1 = strict_json(run("claims", "16_35", "--json", "--seeds", "1", "--protocol", "v1").stdout)
     assert [c["id"] for c in v1["claims"]] == ["1a", "2a", "3", "4", "5a", "5b", "6", "7"]
+    assert "margin" not in v1["claims"][0] and "perturbations" not in v1  # v1 states no margins
 
 
 def test_claims_on_a_bvh_path_say_its_kind_is_unknown_and_several_takes_make_one_model():
     import paper_lib as pl
 
-    out = strict_json(run("claims", str(pl.fetch_trial("16_46")), "--json", "--seeds", "1").stdout)
+    out = strict_json(run("claims", str(pl.fetch_trial("16_46")), "--json", "--seeds", "1", "--no-robustness").stdout)
     assert out["kind"] is None and out["paper_k"] is None and out["judged_at"] == {"natural_k": out["natural_k"]}
     assert "kind of motion is not known" in out["warnings"][0]
     assert all(set(c["verdicts"]) == {"natural_k"} for c in out["claims"])
-    walk = strict_json(run("claims", str(pl.fetch_trial("16_46")), "--kind", "run", "--json", "--seeds", "1").stdout)
+    walk = strict_json(run("claims", str(pl.fetch_trial("16_46")), "--kind", "run", "--json", "--seeds", "1",
+                                  "--no-robustness").stdout)
     assert walk["kind"] == "run" and walk["paper_k"] == 25
-    takes = strict_json(run("claims", "09_01", "09_03", "09_07", "--json", "--seeds", "1").stdout)
+    takes = strict_json(run("claims", "09_01", "09_03", "09_07", "--json", "--seeds", "1", "--no-robustness").stdout)
     assert takes["kind"] == "run" and takes["motions"] == ["09_01", "09_03", "09_07"]
     assert {c["id"]: c for c in takes["claims"]}["5b"]["verdicts"]["natural_k"] != "not testable"  # 4.6 strides
 
 
 def test_claims_of_order_2_are_judged_on_the_order_2_cycle():
-    order2 = strict_json(run("claims", "16_32", "--json", "--seeds", "1", "--order", "2").stdout)
-    order1 = strict_json(run("claims", "16_32", "--json", "--seeds", "1").stdout)
+    order2 = strict_json(run("claims", "16_32", "--json", "--seeds", "1", "--order", "2", "--no-robustness").stdout)
+    order1 = strict_json(run("claims", "16_32", "--json", "--seeds", "1", "--no-robustness").stdout)
+    assert "robust" not in order1["claims"][0]
     assert order2["order"] == 2
     by = {c["id"]: c for c in order2["claims"]}
     # at the natural k the order-2 cycle passes a cluster twice: claim 6a counts it once
@@ -152,7 +160,7 @@ def test_fit_warns_when_the_periods_differ_by_more_than_the_protocols_ten_percen
 @pytest.mark.parametrize("args, allowed", [
     (["--help"], ()),
     (["fit", "16_35", "--json"], ()),
-    (["claims", "16_35", "--json", "--seeds", "1"], ("scipy",)),  # claim 5a's rank correlation: scipy.stats
+    (["claims", "16_35", "--json", "--seeds", "1", "--no-robustness"], ("scipy",)),  # claim 5a's rank correlation: scipy.stats
 ])
 def test_a_command_imports_only_what_it_uses(args, allowed):
     import subprocess

@@ -32,11 +32,21 @@ def test_a_stale_or_unnamed_block_is_found(tmp_path, monkeypatch):
         blocks.sync()
 
 
+def test_the_readme_is_a_landing_page_that_leads_with_the_conclusion():
+    lines = README.splitlines()
+    assert len(lines) <= 200
+    assert README.index("<!-- begin: conclusion -->") < README.index("## The two commands")
+    for page in ("results", "protocol", "gallery", "using", "performance", "same-results"):
+        assert f"(docs/{page}.md)" in README and (ROOT / "docs" / f"{page}.md").exists(), page
+
+
 def test_gallery_shows_every_figure():
+    shown = README + "".join(p.read_text() for p in sorted((ROOT / "docs").glob("*.md")))
     for figure in sorted((ROOT / "figures").glob("*.png")) + sorted((ROOT / "figures").glob("*.gif")):
-        assert f"(figures/{figure.name})" in README, figure.name
+        assert f"figures/{figure.name})" in shown, figure.name
+    gallery = (ROOT / "docs" / "gallery.md").read_text()
     for n in range(1, 13):
-        assert f"figures/fig{n:02d}_" in README
+        assert f"figures/fig{n:02d}_" in gallery
 
 
 def test_readme_python_example_runs():

@@ -39,7 +39,9 @@ def test_the_site_builds_from_the_committed_files_without_executing_them(built):
                if c["cell_type"] == "code" for o in c["outputs"] if o.get("name") == "stdout"]
     line = "".join(printed[0]).splitlines()[0]
     assert line and line in text(out / "notebooks" / "05_trajectory_3d.html")
-    assert "[Re]" in text(index)                                     # the README's blocks, notebook 08's outputs
+    assert "What the replication found" in text(index) and "reproduces" in text(index)  # the README's conclusion block
+    for page in ("results", "protocol", "gallery", "using", "performance", "same-results"):
+        assert (out / "docs" / f"{page}.html").exists(), page  # the docs pages, in the site
     api = text(out / "_api" / "paper_lib.method.model.html")
     assert "MotionModel" in api and "variance_kept" in api          # from the docstrings
     cli = text(out / "cli.html")
@@ -52,6 +54,22 @@ def test_the_site_builds_from_the_committed_files_without_executing_them(built):
 def test_no_page_links_to_a_missing_file_or_anchor(built):
     out, _ = built
     assert browser.broken_links(out) == []
+
+
+def test_every_table_is_rendered(built):
+    out, _ = built
+    assert browser.raw_tables(out) == []
+    conclusion = (out / "index.html").read_text()
+    assert conclusion.count("<table") >= 1 and "<th" in conclusion  # the conclusion's table, as HTML
+
+
+def test_a_raw_table_is_found_and_a_rendered_one_is_not(tmp_path):
+    (tmp_path / "raw.html").write_text("<p>| claim | verdict |\n|---|---|\n| 1a | holds |</p>")
+    (tmp_path / "ok.html").write_text("<table><tr><th>claim</th><th>verdict</th></tr><tr><td>1a</td></tr></table>"
+                                      "<pre>| shown | on purpose |</pre><p>a | b, no table</p>")
+    assert browser.raw_tables(tmp_path) == ["raw.html: | claim | verdict |", "raw.html: |---|---|",
+                                            "raw.html: | 1a | holds |"]
+    assert browser.raw_table_lines("| a | b |\nplain | text\n  |---|  ") == ["| a | b |", "|---|"]
 
 
 def test_broken_links_are_found(tmp_path):

@@ -377,8 +377,9 @@ VERDICT_MARKS = {"holds": "✓", "partly": "~", "does not hold": "✗", "unstabl
 @styled
 def fig19_verdict_matrix(matrix, version: str, claim_ids, headline: dict, sets=None, k_names=("paper_k", "natural_k")):
     """Model sets x claims of one protocol version, one panel per k name, each cell coloured by
-    its verdict over the seeds; ``headline`` (claim -> k name) outlines the cells of the k each
-    claim is headlined at; ``sets`` default to the version's own."""
+    its verdict over the seeds and marked * where a perturbation of the robustness check changes
+    it; ``headline`` (claim -> k name) outlines the cells of the k each claim is headlined at;
+    ``sets`` default to the version's own."""
     sets = list(sets or matrix.headline_sets(version))
     titles = {"paper_k": "at the paper's k (" + ", ".join(f"{kind} {k}" for kind, k in paper.CLUSTERS.items()) + ")",
               "natural_k": "at our natural k"}
@@ -391,7 +392,9 @@ def fig19_verdict_matrix(matrix, version: str, claim_ids, headline: dict, sets=N
                 bold = headline[c] == name
                 ax.add_patch(plt.Rectangle((j, i), 1, 1, facecolor=VERDICT_COLOURS[v], edgecolor="black" if bold else "white",
                                            lw=1.6 if bold else 1.0))
-                ax.text(j + 0.5, i + 0.5, VERDICT_MARKS[v], ha="center", va="center", fontsize=10)
+                fragile = v != "not testable" and matrix.fragile(t, c, name, version)
+                ax.text(j + 0.5, i + 0.5, VERDICT_MARKS[v] + ("*" if fragile else ""), ha="center", va="center",
+                        fontsize=10)
         ax.set(xlim=(0, len(claim_ids)), ylim=(len(sets), 0), title=titles.get(name, name))
         ax.set_xticks(np.arange(len(claim_ids)) + 0.5, claim_ids)
         ax.set_yticks(np.arange(len(sets)) + 0.5, [f"{t} {matrix.kinds[t]}" for t in sets])
@@ -401,8 +404,10 @@ def fig19_verdict_matrix(matrix, version: str, claim_ids, headline: dict, sets=N
     handles = [plt.Rectangle((0, 0), 1, 1, facecolor=c) for c in VERDICT_COLOURS.values()]
     fig.legend(handles, [f"{v} {VERDICT_MARKS[v]}" for v in VERDICT_COLOURS], loc="lower center",
                ncol=len(VERDICT_COLOURS), fontsize=8, frameon=False)
+    checked = version in matrix.perturbed
     fig.suptitle(f"protocol {version}: claims by model over {len(matrix.seeds)} k-means seeds (black outline: the k the "
-                 f"paper states the claim at)", fontsize=9)
+                 f"paper states the claim at" + ("; *: fragile, a perturbation changes it" if checked else "") + ")",
+                 fontsize=9)
     fig.tight_layout(rect=(0, 0.07, 1, 0.95))
     return fig
 

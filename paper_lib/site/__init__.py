@@ -27,7 +27,7 @@ ROOT = Path(__file__).resolve().parents[2]
 SOURCE = Path(__file__).resolve().parent / "source"
 DEFAULT_OUT = ROOT / "build" / "site"
 #: What the site reads from the repository, as it is committed.
-COPIED = ("README.md", "CONTRIBUTING.md", "CITATION.cff", "data/README.md", "figures", "notebooks")
+COPIED = ("README.md", "CONTRIBUTING.md", "CITATION.cff", "data/README.md", "docs", "figures", "notebooks")
 VIEWER_POSE_SECONDS = 0.1
 
 

@@ -547,8 +547,8 @@ WRITTEN = {"v1": PROTOCOL_V1, "v2": PROTOCOL_V2, "v3": PROTOCOL_V3}
 #: The versions in force, judged on the captures, and the current one: the version the command
 #: line and the notebooks' headlines judge by (the flat names of :mod:`paper_lib.analysis.claims`
 #: are its verdicts). A version is written, and committed, before it is in force.
-VERSIONS = {"v1": PROTOCOL_V1, "v2": PROTOCOL_V2}
-CURRENT = "v2"
+VERSIONS = {"v1": PROTOCOL_V1, "v2": PROTOCOL_V2, "v3": PROTOCOL_V3}
+CURRENT = "v3"
 PROTOCOL = VERSIONS[CURRENT]
 #: The amendments that made each version from the one before.
 AMENDED = {"v2": AMENDMENTS, "v3": AMENDMENTS_V3}

@@ -19,6 +19,9 @@ nb_execution_mode = "off"
 # where the live explorer is.
 nb_ipywidgets_js = {}
 nb_merge_streams = True
+# Markdown outputs (the notebooks' tables) are parsed as MyST, which has tables; CommonMark, the
+# default, has none and leaves them as raw pipe text.
+nb_render_markdown_format = "myst"
 myst_heading_anchors = 3
 myst_enable_extensions = ["colon_fence"]
 suppress_warnings = ["myst.header"]

@@ -1,0 +1,90 @@
+"""What the replication concludes about the paper, computed from the verdict matrix of the
+current protocol (:meth:`~paper_lib.analysis.verdicts.Matrix.conclusions`, by
+:data:`~paper_lib.analysis.claims.protocol.CONCLUSION_RULE`): a few sentences, what reproduces,
+what does not, what cannot be tested on these data and why, and how robust each finding is, and
+one compact table beside them. The README and the site's landing page quote it."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+from .. import paper
+from ..analysis import claims
+from ..analysis.claims.protocol import (CONCLUSIONS, DOES_NOT_REPRODUCE, NOT_TESTABLE_HERE, PARTLY_REPRODUCES,
+                                        REPRODUCES, UNSTABLE)
+from .tables import table
+
+K_WORDS = {"paper_k": "the paper's k", "natural_k": "the natural k"}
+
+
+def _counts(c) -> str:
+    t = c.counts
+    parts = [f"{t['holds']} holds", f"{t['partly']} partly", f"{t['does not hold']} not"]
+    if t.get("unstable"):
+        parts.append(f"{t['unstable']} unstable")
+    parts.append(f"{t['not testable']} not testable")
+    if t.get("fragile"):
+        parts.append(f"{t['fragile']} fragile")
+    return ", ".join(parts)
+
+
+def _robustness(c) -> str:
+    if c.robust is None:
+        return "not checked"
+    return "robust" if c.robust else "fragile: " + ", ".join(c.changed_by)
+
+
+def _why_not(matrix, c, version) -> str:
+    """The most common reasons the models give for not testing a claim (first seed)."""
+    if c.claim in matrix.cross_set(version):
+        return matrix.cross_set(version)[c.claim][c.k_name][2].figures.get("why not testable", "")
+    reasons = Counter()
+    for s in matrix.headline_sets(version):
+        got = matrix.judged[s][0].claim(c.claim, c.k_name, version)
+        if got.verdict == claims.NOT_TESTABLE:
+            reasons[got.figures["why not testable"]] += 1
+    return "; ".join(f"{why} ({n})" for why, n in reasons.most_common(2))
+
+
+def conclusion_table(matrix, version: str = claims.CURRENT) -> str:
+    """One row per claim: the paper's words, the k, the conclusion with how many seeds give it,
+    the verdicts' counts over the models and the robustness."""
+    n = len(matrix.seeds)
+    rows = [(c.claim, c.paper, K_WORDS[c.k_name], f"{c.label} ({c.agreeing} of {n} seeds)", _counts(c), _robustness(c))
+            for c in matrix.conclusions(version)]
+    return table(rows, ("claim", "the paper says", "at", "conclusion", "verdicts over the models", "robustness"))
+
+
+def conclusion(matrix, version: str = claims.CURRENT) -> str:
+    """The conclusion as Markdown: a lead paragraph, one bullet per conclusion label naming its
+    claims with their robustness (the reasons beside "not testable here"), then
+    :func:`conclusion_table`."""
+    found = matrix.conclusions(version)
+    sets = matrix.headline_sets(version)
+    walks = sum(matrix.kinds[s] == "walk" for s in sets)
+    by = {label: [c for c in found if c.label == label] for label in CONCLUSIONS}
+    seeds = f"{matrix.seeds[0]}-{matrix.seeds[-1]}"
+    elbow = matrix.tally("1a", "natural_k", version)
+    lead = (f"Judged by protocol {version} on {len(sets)} models of the CMU captures ({walks} walks, "
+            f"{len(sets) - walks} runs), k-means seeds {seeds}, each claim at the k the paper states it for "
+            f"({', '.join(f'{kind} {k}' for kind, k in paper.CLUSTERS.items())}), {len(found)} claims: "
+            + "; ".join(f"{label}: {len(by[label])}" for label in CONCLUSIONS if by[label]) + ". "
+            f"The paper's k is a choice these cost curves do not single out: {elbow['does not hold']} of "
+            f"{elbow['tested']} show no elbow at all (claim 1a).")
+    words = {REPRODUCES: "**Reproduces**", PARTLY_REPRODUCES: "**Partly reproduces**",
+             DOES_NOT_REPRODUCE: "**Does not reproduce**", UNSTABLE: "**Unstable across seeds**",
+             NOT_TESTABLE_HERE: "**Not testable on these data**"}
+    bullets = []
+    for label in CONCLUSIONS:
+        if not by[label]:
+            continue
+        items = []
+        for c in by[label]:
+            why = f": {_why_not(matrix, c, version)}" if label == NOT_TESTABLE_HERE else ""
+            items.append(f"{c.claim} ({c.paper}; {_robustness(c)}){why}")
+        bullets.append(f"* {words[label]}: " + "; ".join(items) + ".")
+    robust = [c for c in found if c.robust]
+    rule = (f"The rule, fixed on 2026-12-23 before any {version} verdict: {claims.CONCLUSION_RULE}.")
+    return "\n\n".join([lead, "\n".join(bullets),
+                        f"{len(robust)} of {len(found)} conclusions are robust to every perturbation "
+                        f"({'; '.join(claims.PERTURBATIONS)}). {rule}", conclusion_table(matrix, version)])
