@@ -89,6 +89,17 @@ def test_a_verdicts_thresholds_are_its_keyword_only_parameters():
     assert c.nearest.measure == "a"  # 10% from its threshold, against 80%; a fixed or unmeasured test is no margin
 
 
+def test_the_margin_shown_is_the_deciding_tests_in_comparable_units():
+    rho, p = core.Test("rho", 0.12, ">", 0.0), core.Test("p", 0.2, "<", 0.05)
+    failed = claims.Claim("5a", "-", "-", "-", FAILS, {}, (rho, p))
+    assert failed.nearest is p  # the test that failed, not the passing rho a little above 0
+    held = claims.Claim("5a", "-", "-", "-", HOLDS, {}, (core.Test("rho", 0.01, ">", 0.0), core.Test("p", 0.04, "<", 0.05)))
+    assert held.nearest.measure == "p"  # 20% of its threshold; rho's 0.01 is in other units
+    only_zero = claims.Claim("5a", "-", "-", "-", HOLDS, {}, (core.Test("rho", 0.3, ">", 0.0),))
+    assert only_zero.nearest.measure == "rho"
+    assert claims.Claim("5a", "-", "-", "-", HOLDS, {}, ()).nearest is None
+
+
 @pytest.mark.parametrize("verdicts, expected", [
     ([HOLDS, HOLDS, PARTLY], "reproduces"),
     ([HOLDS, FAILS], "partly reproduces"),  # half is not more than half

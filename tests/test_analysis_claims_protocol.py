@@ -32,4 +32,29 @@ def test_no_protocol_text_speaks_of_sessions():
     texts = [protocol.FIXED, protocol.FIXED_V2, protocol.FIXED_V3, protocol.CONCLUSION_RULE]
     texts += [str(x) for rules in protocol.WRITTEN.values() for x in rules]
     texts += [str(a) for a in claims.AMENDMENTS + claims.AMENDMENTS_V3] + [str(r) for r in claims.RESPONSE]
+    texts += [str(e) for e in protocol.ERRATA] + [str(o) for os in protocol.OBJECTIONS.values() for o in os]
+    texts.append(protocol.ERRATA_FOUND)
     assert not [t for t in texts if "session" in t.lower()]
+
+
+def test_an_erratum_corrects_what_the_matrix_credits_an_amendment_with_and_leaves_its_text():
+    from paper_lib.analysis.claims import protocol
+
+    for e in protocol.ERRATA:  # each names a version in force and, for an amendment, one that exists
+        assert e.version in protocol.VERSIONS and e.said and e.correction
+        if e.where.startswith("A") and e.where[1:].isdigit():
+            assert 1 <= int(e.where[1:]) <= len(protocol.AMENDED[e.version])
+    a10 = protocol.AMENDMENTS_V3[9]
+    assert a10.moves_cells is False and a10.claims == ("runs",)  # as committed
+    fixed = protocol.amendments("v3")[9]
+    assert fixed.moves_cells is True and fixed.claims == ("1b", "2b") and fixed.now == a10.now
+    assert protocol.amendments("v2") == protocol.AMENDMENTS  # v2's erratum corrects a text only
+
+
+def test_every_open_objection_names_claims_of_its_version():
+    from paper_lib.analysis.claims import protocol
+
+    for version, objections in protocol.OBJECTIONS.items():
+        ids = {r.claim for r in protocol.WRITTEN[version]}
+        for o in objections:
+            assert o.claims and set(o.claims) <= ids and o.found and o.remedy

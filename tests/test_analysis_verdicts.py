@@ -133,6 +133,7 @@ def test_v3_tallies_a_long_single_run_and_concludes_seed_by_seed():
 
     got = {c.claim: c for c in m.conclusions("v3")}
     four = got["4"]  # holds on 3 of 4 on every seed
+    assert four.holds_per_seed == ((3, 4),) * 3
     assert (four.label, four.agreeing, four.counts["holds"], four.counts["tested"]) == \
         (claims.protocol.REPRODUCES, 3, 3, 4)
     # the threshold moved: w1 fails too (2 of 4, not more than half); at 60 fps r cannot test it
@@ -170,3 +171,8 @@ def test_the_conclusion_names_each_claim_under_its_label_with_its_robustness():
     assert "7a (" in next(b for b in bullets.splitlines() if b.startswith("* **Does not reproduce**"))
     table = text.split("\n\n")[-1].splitlines()
     assert table[0].startswith("| claim | the paper says |") and len(table) == 2 + len(claims.WRITTEN["v3"])
+    seven = next(r for r in table if r.startswith("| 7a |"))
+    assert "| 0, 0, 0 of 2 |" in seven  # on each seed, the models it holds on: what the rule reads
+    disputed = [f"O{i}" for i, o in enumerate(claims.protocol.OBJECTIONS["v3"], 1) if "7a" in o.claims]
+    assert disputed and f"disputed: {', '.join(disputed)}" in bullets and seven.endswith(f"| {', '.join(disputed)} |")
+    assert "**Disputed.**" in text

@@ -100,7 +100,7 @@ def test_claims_json_at_both_k_over_seeds():
             assert len(each) == 2 and claim["verdicts"][key] == (each[0] if each[0] == each[1] else "unstable")
         assert set(claim["margin"]) == set(claim["robust"]) == set(claim["verdicts"])  # keyed like the verdicts
         for key, margin in claim["margin"].items():
-            if margin is not None:  # the test nearest its threshold, on the passing side when it passes
+            if margin is not None:  # the deciding test: on the passing side when it passes
                 assert {"measure", "value", "threshold", "margin", "seed"} <= set(margin) and margin["seed"] in (0, 1)
     by_id = {c["id"]: c for c in result["claims"]}
     assert by_id["6a"]["verdicts"]["natural_k"] == "not testable"  # claim 6 is the walk's

@@ -24,7 +24,7 @@ from .. import paper
 from ..data import load_trial, registry
 from . import claims, study
 from .claims.core import ACROSS_CONCLUSION, conclusion, over_seeds
-from .claims.protocol import (AMENDED, DEFORMITY_VARIANCE, PATCH_VARIANCE_CALIBRATION, ROBUSTNESS, RUN_MODELS,
+from .claims.protocol import (amendments, DEFORMITY_VARIANCE, PATCH_VARIANCE_CALIBRATION, ROBUSTNESS, RUN_MODELS,
                               RUN_STRIDES, THRESHOLD_FACTORS)
 
 #: The k names of the matrix, in order (runs are also judged at Figure 10's k).
@@ -69,7 +69,8 @@ class Move:
 class Conclusion:
     """One claim's conclusion (:data:`~paper_lib.analysis.claims.protocol.CONCLUSION_RULE`):
     at its headline k, the conclusion a majority of the seeds give (or "unstable") with how
-    many give it, each seed's, the tally of the verdicts over the seeds (:meth:`Matrix.tally`;
+    many give it, each seed's, on each seed the models it holds on and those that test it (what
+    the rule reads; none for a claim judged across models), the tally of the verdicts over the seeds (:meth:`Matrix.tally`;
     a claim judged across models: its one verdict's), whether every perturbation gives the same
     conclusion, and the perturbations that do not."""
 
@@ -79,6 +80,7 @@ class Conclusion:
     label: str
     agreeing: int
     per_seed: tuple[str, ...]
+    holds_per_seed: tuple[tuple[int, int], ...]
     counts: dict
     robust: bool | None
     changed_by: tuple[str, ...]
@@ -191,17 +193,22 @@ class Matrix:
                                     and self.fragile(s, claim, k_name, version))
         return counts
 
-    def _seed_conclusions(self, claim: str, k_name: str, version: str, verdict_of) -> tuple[str, ...]:
-        """One conclusion per seed of a per-model claim; ``verdict_of(set, seed index)`` gives a
-        cell's verdict on one seed, or None when that seed was not judged."""
+    def _seed_verdicts(self, version: str, verdict_of) -> tuple[tuple[str, ...], ...]:
+        """Per seed, the verdicts of a per-model claim on the models ``version`` tallies;
+        ``verdict_of(set, seed index)`` gives a cell's verdict on one seed, or None when that
+        seed was not judged (then nothing)."""
         sets = self.headline_sets(version)
         out = []
         for i in range(len(self.seeds)):
-            verdicts = [verdict_of(s, i) for s in sets]
+            verdicts = tuple(verdict_of(s, i) for s in sets)
             if any(v is None for v in verdicts):
                 return ()
-            out.append(conclusion(verdicts))
+            out.append(verdicts)
         return tuple(out)
+
+    def _seed_conclusions(self, version: str, verdict_of) -> tuple[str, ...]:
+        """One conclusion per seed of a per-model claim (:meth:`_seed_verdicts`)."""
+        return tuple(conclusion(v) for v in self._seed_verdicts(version, verdict_of))
 
     def conclusions(self, version: str = claims.CURRENT) -> tuple[Conclusion, ...]:
         """Every claim's conclusion at its headline k, in the protocol's order, with its
@@ -215,6 +222,7 @@ class Matrix:
             if r.claim in cross:
                 per_seed = tuple(ACROSS_CONCLUSION.get(v, claims.UNSTABLE) for v in cross[r.claim][name][1])
                 counts = {v: int(cross[r.claim][name][0] == v) for v in claims.VERDICTS}
+                holds = ()
                 others = {label: tuple(ACROSS_CONCLUSION[v] for v in vs)
                           for label, vs in cross_perturbed.get(r.claim, {}).get(name, {}).items()}
             else:
@@ -223,23 +231,24 @@ class Matrix:
                     return jd.claims[version][r.claim][name].verdict if label is None else \
                         jd.perturbed[r.claim][name][label]
 
-                per_seed = self._seed_conclusions(r.claim, name, version, cell)
+                each = self._seed_verdicts(version, cell)
+                per_seed = tuple(conclusion(v) for v in each)
+                holds = tuple((sum(v == claims.HOLDS for v in vs), sum(v != claims.NOT_TESTABLE for v in vs))
+                              for vs in each)
                 counts = self.tally(r.claim, name, version)
                 others = {}
                 if version in self.perturbed:
                     first = self.headline_sets(version)[0]
                     for label in self.judged[first][0].perturbed.get(r.claim, {}).get(name, {}):
-                        others[label] = self._seed_conclusions(r.claim, name, version,
-                                                               lambda s, i, label=label: cell(s, i, label))
+                        others[label] = self._seed_conclusions(version, lambda s, i, label=label: cell(s, i, label))
                     for i, label in enumerate((claims.SEEDS_LABEL, claims.FPS_LABEL)):
                         refits = self.refits.get(version, {})
                         if refits:
                             others[label] = self._seed_conclusions(
-                                r.claim, name, version,
-                                lambda s, j, i=i: refits[s][i][j].claims[version][r.claim][name].verdict)
+                                version, lambda s, j, i=i: refits[s][i][j].claims[version][r.claim][name].verdict)
             label, agreeing = over_seeds(per_seed)
             changed = tuple(p for p, each in others.items() if each and over_seeds(each)[0] != label)
-            rows.append(Conclusion(r.claim, r.paper, name, label, agreeing, per_seed, counts,
+            rows.append(Conclusion(r.claim, r.paper, name, label, agreeing, per_seed, holds, counts,
                                    None if version not in self.perturbed else not changed, changed))
         return tuple(rows)
 
@@ -249,7 +258,7 @@ class Matrix:
         k only, a claim split into parts compared with all its parts together; then the claims
         judged across models. Each move names the amendments of ``later`` that bear on it."""
         def credited(ids) -> tuple[str, ...]:
-            return tuple(f"A{i}" for i, a in enumerate(AMENDED[later], 1) if a.moves_cells and set(ids) & set(a.claims))
+            return tuple(f"A{i}" for i, a in enumerate(amendments(later), 1) if a.moves_cells and set(ids) & set(a.claims))
 
         out = []
         for s in self.sets:

@@ -10,8 +10,8 @@ from collections import Counter
 
 from .. import paper
 from ..analysis import claims
-from ..analysis.claims.protocol import (CONCLUSIONS, DOES_NOT_REPRODUCE, NOT_TESTABLE_HERE, PARTLY_REPRODUCES,
-                                        REPRODUCES, UNSTABLE)
+from ..analysis.claims.protocol import (CONCLUSIONS, DOES_NOT_REPRODUCE, ERRATA_FOUND, NOT_TESTABLE_HERE, OBJECTIONS,
+                                        PARTLY_REPRODUCES, REPRODUCES, UNSTABLE)
 from .tables import table
 
 K_WORDS = {"paper_k": "the paper's k", "natural_k": "the natural k"}
@@ -34,6 +34,20 @@ def _robustness(c) -> str:
     return "robust" if c.robust else "fragile: " + ", ".join(c.changed_by)
 
 
+def _holds_per_seed(c) -> str:
+    """On each seed, the models the claim holds on, of those that test it: what the rule reads."""
+    if not c.holds_per_seed:
+        return "one verdict per seed"
+    tested = {n for _, n in c.holds_per_seed}
+    if len(tested) == 1:
+        return ", ".join(str(h) for h, _ in c.holds_per_seed) + f" of {tested.pop()}"
+    return ", ".join(f"{h} of {n}" for h, n in c.holds_per_seed)
+
+
+def _objections(claim: str, version: str) -> list[str]:
+    return [f"O{i}" for i, o in enumerate(OBJECTIONS.get(version, ()), 1) if claim in o.claims]
+
+
 def _why_not(matrix, c, version) -> str:
     """The most common reasons the models give for not testing a claim (first seed)."""
     if c.claim in matrix.cross_set(version):
@@ -48,11 +62,15 @@ def _why_not(matrix, c, version) -> str:
 
 def conclusion_table(matrix, version: str = claims.CURRENT) -> str:
     """One row per claim: the paper's words, the k, the conclusion with how many seeds give it,
-    the verdicts' counts over the models and the robustness."""
+    the models it holds on per seed (what the rule reads), the verdicts' counts over the models
+    (a model whose verdict differs between seeds counts as unstable), the robustness and the open
+    objections to the claim."""
     n = len(matrix.seeds)
-    rows = [(c.claim, c.paper, K_WORDS[c.k_name], f"{c.label} ({c.agreeing} of {n} seeds)", _counts(c), _robustness(c))
+    rows = [(c.claim, c.paper, K_WORDS[c.k_name], f"{c.label} ({c.agreeing} of {n} seeds)", _holds_per_seed(c),
+             _counts(c), _robustness(c), ", ".join(_objections(c.claim, version)) or "-")
             for c in matrix.conclusions(version)]
-    return table(rows, ("claim", "the paper says", "at", "conclusion", "verdicts over the models", "robustness"))
+    return table(rows, ("claim", "the paper says", "at", "conclusion", f"holds on, seeds {matrix.seeds[0]}-{matrix.seeds[-1]}",
+                        "verdicts over the models (stable over the seeds)", "robustness", "open objections"))
 
 
 def conclusion(matrix, version: str = claims.CURRENT) -> str:
@@ -81,10 +99,20 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
         items = []
         for c in by[label]:
             why = f": {_why_not(matrix, c, version)}" if label == NOT_TESTABLE_HERE else ""
-            items.append(f"{c.claim} ({c.paper}; {_robustness(c)}){why}")
+            disputed = _objections(c.claim, version)
+            items.append(f"{c.claim} ({c.paper}; {_robustness(c)}"
+                         + (f"; disputed: {', '.join(disputed)}" if disputed else "") + f"){why}")
         bullets.append(f"* {words[label]}: " + "; ".join(items) + ".")
     robust = [c for c in found if c.robust]
     rule = (f"The rule, fixed on 2026-12-23 before any {version} verdict: {claims.CONCLUSION_RULE}.")
-    return "\n\n".join([lead, "\n".join(bullets),
-                        f"{len(robust)} of {len(found)} conclusions are robust to every perturbation "
-                        f"({'; '.join(claims.PERTURBATIONS)}). {rule}", conclusion_table(matrix, version)])
+    objections = OBJECTIONS.get(version, ())
+    disputed = ("" if not objections else
+                f"**Disputed.** Open objections to {version}, found {ERRATA_FOUND}, answered by no amendment yet "
+                "(each claim's conclusion stands as the rule gives it): "
+                + "; ".join(f"O{i} ({', '.join(o.claims)}): {o.found}" for i, o in enumerate(objections, 1)) + ".")
+    return "\n\n".join(part for part in [
+        lead, "\n".join(bullets),
+        f"{len(robust)} of {len(found)} conclusions are robust to every perturbation "
+        f"({'; '.join(claims.PERTURBATIONS)}). {rule} The rule reads each seed's verdicts (the table's 'holds on' "
+        "column); the counts beside them are the verdicts stable over the seeds, a model whose verdict differs "
+        "between seeds counted as unstable.", disputed, conclusion_table(matrix, version)] if part)

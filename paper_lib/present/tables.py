@@ -5,8 +5,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..analysis.claims import AMENDED, CURRENT, NOT_TESTABLE, RESPONSE, VERSIONS, nearest_margin, unanimous
-from ..analysis.claims.protocol import DIAGNOSTIC_FPS, ELBOW_K_MAX, headline
+from ..analysis.claims import CURRENT, NOT_TESTABLE, RESPONSE, VERSIONS, nearest_margin, unanimous
+from ..analysis.claims import protocol
+from ..analysis.claims.protocol import (DIAGNOSTIC_FPS, ELBOW_K_MAX, ERRATA, ERRATA_FOUND, OBJECTIONS,
+                                        headline)
 from ..analysis.verdicts import CLAIMS, V2_OF, seed_spread
 
 OUTCOME_HEADERS = ("setting", "modes t", "natural k", "k", "cycle length", "data period (fr)",
@@ -19,6 +21,16 @@ def table(rows, headers=("item", "paper", "ours", "why they differ")) -> str:
     lines = ["| " + " | ".join(cells[0]) + " |", "|" + "---|" * len(headers)]
     lines += ["| " + " | ".join(r) + " |" for r in cells[1:]]
     return "\n".join(lines)
+
+
+def interval(low: float, high: float, digits: int = 3) -> str:
+    """``low - high`` as percentages, to the first decimal at which the two ends differ (at least
+    ``digits``); an interval of zero width as its one value."""
+    for d in range(digits, 10):
+        a, b = format(low, f".{d}%"), format(high, f".{d}%")
+        if a != b:
+            return f"{a} - {b}"
+    return f"{format(low, f'.{digits}%')} (zero width)"
 
 
 def fmt(x, spec):
@@ -193,7 +205,7 @@ def response_table(matrix, earlier: str = "v2", later: str = CURRENT) -> str:
     cells those amendments bear on among the moves from ``earlier`` (each move counted once;
     a move can bear on more than one amendment)."""
     moves = matrix.moves(earlier, later)
-    moving = {f"A{i}" for i, a in enumerate(AMENDED[later], 1) if a.moves_cells}
+    moving = {f"A{i}" for i, a in enumerate(protocol.amendments(later), 1) if a.moves_cells}
     rows = []
     for point, found, does, amendments in RESPONSE:
         hits = [mv for mv in moves if set(amendments) & set(mv.amendments)]
@@ -205,14 +217,29 @@ def response_table(matrix, earlier: str = "v2", later: str = CURRENT) -> str:
         else:
             moved = f"{len(hits)} ({gone} into not testable)" if hits else "none"
         rows.append((point, found, does, ", ".join(amendments) or "-", moved))
-    return table(rows, ("point", "the review found", f"what {later} does", "amendments", f"cells moved from {earlier}"))
+    return table(rows, ("point", "the review found", f"what {later} does", "amendments",
+                        f"moves from {earlier} on the claims they bear on"))
+
+
+def errata_table(version: str = CURRENT) -> str:
+    """The errata to the versions' written texts (:data:`~paper_lib.analysis.claims.protocol.ERRATA`)
+    and the open objections to ``version`` (:data:`~paper_lib.analysis.claims.protocol.OBJECTIONS`),
+    with who found them and when."""
+    errata = table([(f"E{i}", e.version, e.where, e.said, e.correction) for i, e in enumerate(ERRATA, 1)],
+                   ("erratum", "version", "where", "it said", "correction"))
+    open_ = table([(f"O{i}", ", ".join(o.claims), o.found, o.remedy) for i, o in enumerate(OBJECTIONS.get(version, ()), 1)],
+                  ("objection", "claims", "found", "what a later version would change"))
+    return (f"Found {ERRATA_FOUND}.\n\n**Errata.** The texts stay as committed.\n\n{errata}\n\n"
+            f"**Open objections to {version}**, answered by no amendment yet; the conclusion marks their claims "
+            f"as disputed.\n\n{open_}")
 
 
 def margins_table(matrix, version: str = CURRENT) -> str:
     """Per model of the version and claim judged per model, at the claim's headline k: the
-    verdict over the seeds, the test nearest its threshold over the seeds (measured value,
-    threshold, margin on the passing side), and the perturbations that change the verdict
-    (fragile) or "robust"."""
+    verdict over the seeds, the deciding test nearest its threshold over the seeds
+    (:attr:`~paper_lib.analysis.claims.Claim.nearest`: measured value, threshold, margin on the
+    passing side, negative on the failing side, and as a fraction of the threshold), and the
+    perturbations that change the verdict (fragile) or "robust"."""
     rows = []
     for s in matrix.headline_sets(version):
         for c in CLAIMS[version]:
@@ -224,10 +251,11 @@ def margins_table(matrix, version: str = CURRENT) -> str:
             changed = matrix.fragile(s, c, name, version)
             rows.append((s, c, K_LABELS[name], verdict, near["measure"] if near else "-",
                          f"{near['value']:g} {near['sense']} {near['threshold']:g}" if near else "-",
-                         f"{near['margin']:+g}" if near else "-", f"seed {near['seed']}" if near else "-",
+                         f"{near['margin']:+g}" if near else "-",
+                         fmt(near["relative margin"], "+.0%") if near else "-", f"seed {near['seed']}" if near else "-",
                          "fragile: " + ", ".join(changed) if changed else "robust"))
-    return table(rows, ("model", "claim", "k", "verdict", "nearest test", "value vs threshold", "margin", "at",
-                        "robustness"))
+    return table(rows, ("model", "claim", "k", "verdict", "deciding test", "value vs threshold", "margin",
+                        "relative", "at", "robustness"))
 
 
 def runs_table(matrix) -> str:

@@ -73,6 +73,12 @@ class Test:
                 "relative margin": rounded(self.relative, 3)}
 
 
+def margin_order(test: Test) -> tuple:
+    """How near its threshold a test is, comparable between tests: relative margins first
+    (smallest first), then absolute ones at a threshold of 0."""
+    return (test.relative is None, abs(test.margin if test.relative is None else test.relative))
+
+
 @dataclass(frozen=True)
 class Claim:
     """One claim judged on one model at one k."""
@@ -92,13 +98,14 @@ class Claim:
 
     @property
     def nearest(self) -> Test | None:
-        """The test nearest its threshold (the smallest relative margin; the absolute one at a
-        threshold of 0) among those with a tolerance and a measured value, or None when the
-        verdict applied none."""
+        """The test that decided the verdict, nearest its threshold: among the tests that failed
+        when any did, else among all, of those with a tolerance and a measured value; by the
+        smallest relative margin, a test at a threshold of 0 (which has none) only when no other
+        is left, since margins in different units cannot be compared. None when the verdict
+        applied no such test."""
         tests = [t for t in self.tests if not t.fixed and np.isfinite(t.value)]
-        if not tests:
-            return None
-        return min(tests, key=lambda t: abs(t.relative if t.relative is not None else t.margin))
+        tests = [t for t in tests if not t.passes] or tests
+        return min(tests, key=margin_order, default=None)
 
     def __str__(self):
         lines = [f"Claim {self.number}: {self.statement}", f"  paper:   {self.paper}", f"  ours:    {self.ours}",

@@ -14,7 +14,7 @@ follows from and why. No amendment is motivated by the verdict it gives.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from ...method.periods import EQUAL_PERIOD
 
@@ -542,6 +542,93 @@ RESPONSE = (
     (13, "no overall conclusion", "a computed conclusion leads the README and the site", ()),
 )
 
+
+@dataclass(frozen=True)
+class Erratum:
+    """A correction to a version's written text, found after its verdicts (by whom and when in
+    :data:`ERRATA_FOUND`): the text stays as committed; the erratum says what it got wrong. For an
+    amendment (``where`` "A1", ...), ``claims`` and ``moves_cells`` correct what the matrix credits
+    it with (None: as written)."""
+
+    version: str
+    where: str
+    said: str
+    correction: str
+    claims: tuple[str, ...] | None = None
+    moves_cells: bool | None = None
+
+
+#: Who found the errata and the open objections below, and when.
+ERRATA_FOUND = ("2026-12-23, an independent referee of v3 reading the files, the git history and notebook 08's "
+                "outputs after v3 was put in force")
+
+#: Errors in the written text of the versions in force, each numbered E1, ... .
+ERRATA = (
+    Erratum("v2", "A6", "on a run of 1.7-1.9 strides no ratio can reach 1.8",
+            "the range is wrong (the table of runs gives each run's strides, some below 1.7) and 02_03 holds more "
+            "than 1.8 strides, where a ratio of 1.8 can be reached; v3's A10 tallies it"),
+    Erratum("v3", "A10", "moves no verdict of a cell (it changes only which models are tallied)",
+            "the claims judged across models read the tallied runs, so adding 02_03 moves them: A10 bears on 1b "
+            "and 2b, and the matrix credits it with their moves", claims=("1b", "2b"), moves_cells=True),
+    Erratum("v3", "FIXED_V3", "'Known then' lists what was seen before v3 was written",
+            "it omits two things v2's outputs showed: no model had an elbow, so A5's 'not testable unless a walk "
+            "and a run have an elbow' was foreseeable for 1b; and 6a failed on walks without a start-up, which A9 "
+            "makes not testable"),
+    Erratum("v3", "RESPONSE, point 10", "every verdict with its margin: the test nearest its threshold",
+            "the nearest test compared relative margins with absolute ones (at a threshold of 0), so a verdict "
+            "that failed could show a passing test's margin; the margin shown is now the deciding test's (see "
+            "Claim.nearest); and the calibration's interval ends were printed to a fixed 3 decimals, so 38_02's "
+            "narrow interval read as two equal ends: they are now printed to the digit that separates them"),
+    Erratum("v3", "RESPONSE, point 11", "the gallery states no verdict",
+            "it said of the order-2 chain timed per context that claim 4 'holds for the walk as well'; reworded "
+            "as the measurement it is"),
+    Erratum("v3", "RESPONSE, 'cells moved'", "the cells each amendment moved",
+            "the column counts the moves on the claims an amendment bears on, not the moves it alone caused: a "
+            "move of a claim two amendments bear on (5b: A4 and A6) is listed under both"),
+)
+
+
+@dataclass(frozen=True)
+class Objection:
+    """A finding against a version in force that no amendment answers yet: the claims it bears
+    on, what was found, and what a later version would have to change. The conclusion marks
+    these claims as disputed."""
+
+    claims: tuple[str, ...]
+    found: str
+    remedy: str
+
+
+#: The open objections to each version in force (found as :data:`ERRATA_FOUND` says), numbered
+#: O1, ... per version.
+OBJECTIONS = {"v3": (
+    Objection(("7a",), "the blended baseline compares unsigned bone-length errors; a straight line between two "
+              "poses can only shorten a bone, so where a key frame's bone is too long interpolation cancels part "
+              "of its error, and the ratio reads the sign of the key frames' errors rather than whether "
+              "interpolation deforms",
+              "measure the shortening itself: the blend of the key frames' bone lengths minus the frame's"),
+    Objection(("7b",), "patches that keep fewer modes than the space bend bones by projection alone (the "
+              "calibration over the patch variance shows the error after projection growing as the patches keep "
+              "less), so 7b as measured can hardly hold",
+              "judge 7b against the model's own floor: captured frames projected onto their own patch"),
+    Objection(("4",), "the period is also within its tolerance at half the paper's k on most models where claim 4 "
+              "holds (the half-k column beside it), so the verdict does not single out the paper's k",
+              "contrast k with k/2 in the test, or state claim 4 as 'some k near the paper's'"),
+    Objection(("2a",), "diagonal dominance depends on the frame rate: it holds at the capture's 120 fps, not at "
+              "the perturbation's 60 fps (it is fragile) nor at the 30 fps diagnostic",
+              "state the frame rate the paper's captures had, or judge at the paper's rate if it can be found"),
+    Objection(("5b",), "the paper says more clusters 'risk' a cycle of several periods: 'does not reproduce' "
+              "means no such cycle was observed, not that the risk is absent",
+              "word the conclusion of a claim of risk as 'not observed'"),
+    Objection(("2b",), f"which runs are tallied rests on RUN_STRIDES ({RUN_STRIDES:g} strides), a threshold no "
+              "perturbation moves, and 02_03 enters just above it: every claim tallied on the runs depends on it, "
+              "and 2b, which compares the walks with the runs, moves with it",
+              "perturb RUN_STRIDES as every other threshold, or fix the tallied runs on another ground"),
+    Objection(("4", "6a"), "a verdict robust to thresholds x0.8 and x1.2 can still sit close to them (the margins "
+              "table); the conclusion counts only robust or fragile",
+              "show in the conclusion each claim's smallest relative margin over the models"),
+)}
+
 #: Every version as written, by name.
 WRITTEN = {"v1": PROTOCOL_V1, "v2": PROTOCOL_V2, "v3": PROTOCOL_V3}
 #: The versions in force, judged on the captures, and the current one: the version the command
@@ -552,6 +639,19 @@ CURRENT = "v3"
 PROTOCOL = VERSIONS[CURRENT]
 #: The amendments that made each version from the one before.
 AMENDED = {"v2": AMENDMENTS, "v3": AMENDMENTS_V3}
+
+
+def amendments(version: str) -> tuple[Amendment, ...]:
+    """The amendments that made ``version``, as :data:`ERRATA` correct what they bear on."""
+    out = list(AMENDED[version])
+    for e in ERRATA:
+        if e.version == version and e.where.startswith("A") and e.where[1:].isdigit():
+            a = out[int(e.where[1:]) - 1]
+            out[int(e.where[1:]) - 1] = replace(a, claims=a.claims if e.claims is None else e.claims,
+                                                moves_cells=a.moves_cells if e.moves_cells is None else e.moves_cells)
+    return tuple(out)
+
+
 #: The versions whose verdicts state their margins and are judged again under :data:`PERTURBATIONS`.
 ROBUSTNESS = ("v3",)
 

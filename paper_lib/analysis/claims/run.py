@@ -21,7 +21,7 @@ from ... import paper
 from ...errors import ParameterError
 from ...method.model import PARAMETERS
 from . import measures as m
-from .core import Claim, not_testable, rule, scaled, verdict_of
+from .core import Claim, margin_order, not_testable, rule, scaled, verdict_of
 from .protocol import (CURRENT, DEFORMITY_VARIANCE, DIAGNOSTIC_FPS, ELBOW_K_MAX, KINDS, NOT_TESTABLE, PATCH_VARIANCE,
                        PERTURBATIONS, ROBUSTNESS, ROBUSTNESS_FPS, ROBUSTNESS_SEEDS, SEEDS, SWEEP_END_CLAIMS,
                        SWEEP_END_FACTOR, SWEEP_K_MAX, THRESHOLD_FACTORS, UNSTABLE, VERSIONS, WRITTEN, headline)
@@ -309,9 +309,9 @@ def perturbed_verdicts(judged, alt_seeds=None, resampled=None, version: str = CU
 
 
 def nearest_margin(per_seed, seeds) -> dict | None:
-    """The test nearest its threshold over several seeds' :class:`~.core.Claim` (``seeds``
+    """The deciding test nearest its threshold (:attr:`~.core.Claim.nearest`) over several seeds' :class:`~.core.Claim` (``seeds``
     names each one's k-means seed), as JSON with its seed; None when no seed applied one."""
-    best = [(abs(t.relative if t.relative is not None else t.margin), i, t)
+    best = [(margin_order(t), i, t)
             for i, c in enumerate(per_seed) if c.verdict != NOT_TESTABLE for t in [c.nearest] if t is not None]
     if not best:
         return None
@@ -324,8 +324,8 @@ def summary(judged: list[Judgement], version: str = CURRENT, perturbed: dict | N
     ``id`` ("5a"), ``number`` (5), ``part``, ``statement``, ``headline`` (the k name the paper
     states it at), ``verdicts`` and ``per_seed`` keyed by k name, ``figures`` (the first
     seed's numbers, or the reason the claim is not testable); for a version that states its
-    margins (:data:`~.protocol.ROBUSTNESS`), ``margin`` (the test nearest its threshold over the
-    seeds) and, given the ``perturbed`` verdicts (:func:`perturbed_verdicts`), ``robust`` (no
+    margins (:data:`~.protocol.ROBUSTNESS`), ``margin`` (the deciding test nearest its threshold over
+    the seeds) and, given the ``perturbed`` verdicts (:func:`perturbed_verdicts`), ``robust`` (no
     perturbation changes the verdict) and ``perturbed``."""
     stable = across_seeds(judged, version)
     rows = []
