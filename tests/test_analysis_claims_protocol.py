@@ -58,3 +58,13 @@ def test_every_open_objection_names_claims_of_its_version():
         ids = {r.claim for r in protocol.WRITTEN[version]}
         for o in objections:
             assert o.claims and set(o.claims) <= ids and o.found and o.remedy
+
+
+def test_the_conclusion_disputes_a_claim_of_an_open_objection_only(monkeypatch):
+    from paper_lib.analysis.claims import protocol
+    from paper_lib.present import conclusion
+
+    monkeypatch.setitem(protocol.OBJECTIONS, "v3", (protocol.Objection(("4", "6a"), "f", "r"),
+                                                    protocol.Objection(("4",), "f", "r", answered="shown")))
+    assert conclusion._objections("4", "v3") == ["O1"] and conclusion._objections("6a", "v3") == ["O1"]
+    assert conclusion._objections("7a", "v3") == [] and conclusion._objections("4", "v1") == []

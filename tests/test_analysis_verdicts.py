@@ -2,6 +2,7 @@
 models, the "holds on N of M" tally on each version's own sets, the cells that moved from v1
 to v2 and the run verdicts that differ from their single takes, on judgements made up with
 known answers."""
+import pytest
 import numpy as np
 
 from paper_lib.analysis import claims, verdicts
@@ -91,12 +92,13 @@ def test_each_move_is_counted_once():
     assert m.moves("v1", "v2") == []
 
 
-def v3_judgement(verdict=None, perturbed=None, strides=2.0, elbow_k=30, pii=0.9):
+def v3_judgement(verdict=None, perturbed=None, strides=2.0, elbow_k=30, pii=0.9, tests=None):
     """Every per-model claim of v3 judged at both k (holds unless ``verdict`` says otherwise,
-    {claim: verdict}), with ``perturbed`` ({claim: {perturbation: verdict}}) at the paper's k."""
-    verdict = verdict or {}
+    {claim: verdict}; ``tests``: {claim: the Tests it applied}), with ``perturbed`` ({claim:
+    {perturbation: verdict}}) at the paper's k."""
+    verdict, tests = verdict or {}, tests or {}
     perturbed = perturbed or {"4": {"tolerance x0.8": verdict.get("4", HOLDS)}}  # every model is judged again alike
-    judged = {c: {n: claims.Claim(c, "-", "-", "-", verdict.get(c, HOLDS)) for n in verdicts.K_NAMES}
+    judged = {c: {n: claims.Claim(c, "-", "-", "-", verdict.get(c, HOLDS), {}, tests.get(c, ())) for n in verdicts.K_NAMES}
               for c in claims.per_model("v3")}
     elbow = (np.array([elbow_k]), np.array([2.2]))
     values = {"v3": {"1b": {n: elbow for n in verdicts.K_NAMES}, "2b": {n: pii for n in verdicts.K_NAMES}}}
@@ -173,6 +175,19 @@ def test_the_conclusion_names_each_claim_under_its_label_with_its_robustness():
     assert table[0].startswith("| claim | the paper says |") and len(table) == 2 + len(claims.WRITTEN["v3"])
     seven = next(r for r in table if r.startswith("| 7a |"))
     assert "| 0, 0, 0 of 2 |" in seven  # on each seed, the models it holds on: what the rule reads
-    disputed = [f"O{i}" for i, o in enumerate(claims.protocol.OBJECTIONS["v3"], 1) if "7a" in o.claims]
+    disputed = [f"O{i}" for i, o in enumerate(claims.protocol.OBJECTIONS["v3"], 1) if "7a" in o.claims and not o.answered]
     assert disputed and f"disputed: {', '.join(disputed)}" in bullets and seven.endswith(f"| {', '.join(disputed)} |")
     assert "**Disputed.**" in text
+
+
+def test_each_conclusion_names_the_model_nearest_its_threshold():
+    from paper_lib.analysis.claims import Test
+
+    far, near = (Test("period error", 0.05, "<=", 0.1),), (Test("period error", 0.09, "<=", 0.1),)
+    judged = {"w": [v3_judgement(tests={"4": far})] * 3, "v": [v3_judgement(tests={"4": near})] * 3}
+    refits = {s: (j, j) for s, j in judged.items()}
+    m = v3_matrix(judged, {"w": "walk", "v": "walk"}, {"w": ("w",), "v": ("v",)}, refits)
+    got = {c.claim: c for c in m.conclusions("v3")}
+    where, test = got["4"].edge
+    assert where == "v" and test["relative margin"] == pytest.approx(0.1) and test["seed"] == 0
+    assert got["6a"].edge is None  # no test with a tolerance applied

@@ -84,6 +84,10 @@ class Conclusion:
     counts: dict
     robust: bool | None
     changed_by: tuple[str, ...]
+    #: (the tallied model, or "across models", whose deciding test is nearest its threshold; that
+    #: test as :func:`~paper_lib.analysis.claims.nearest_margin` gives it), or None when no test
+    #: with a relative margin was applied
+    edge: tuple[str, dict] | None = None
 
 
 @dataclass(frozen=True)
@@ -223,6 +227,8 @@ class Matrix:
                 per_seed = tuple(ACROSS_CONCLUSION.get(v, claims.UNSTABLE) for v in cross[r.claim][name][1])
                 counts = {v: int(cross[r.claim][name][0] == v) for v in claims.VERDICTS}
                 holds = ()
+                edges = [(ACROSS_SETS, claims.nearest_margin(self._cross(r.claim, version, name, self.judged),
+                                                             list(self.seeds)))]
                 others = {label: tuple(ACROSS_CONCLUSION[v] for v in vs)
                           for label, vs in cross_perturbed.get(r.claim, {}).get(name, {}).items()}
             else:
@@ -236,6 +242,8 @@ class Matrix:
                 holds = tuple((sum(v == claims.HOLDS for v in vs), sum(v != claims.NOT_TESTABLE for v in vs))
                               for vs in each)
                 counts = self.tally(r.claim, name, version)
+                edges = [(s, claims.nearest_margin([jd.claim(r.claim, name, version) for jd in self.judged[s]],
+                                                   list(self.seeds))) for s in self.headline_sets(version)]
                 others = {}
                 if version in self.perturbed:
                     first = self.headline_sets(version)[0]
@@ -248,8 +256,10 @@ class Matrix:
                                 version, lambda s, j, i=i: refits[s][i][j].claims[version][r.claim][name].verdict)
             label, agreeing = over_seeds(per_seed)
             changed = tuple(p for p, each in others.items() if each and over_seeds(each)[0] != label)
+            edges = [(s, e) for s, e in edges if e is not None and e["relative margin"] is not None]
+            edge = min(edges, key=lambda x: abs(x[1]["relative margin"]), default=None)
             rows.append(Conclusion(r.claim, r.paper, name, label, agreeing, per_seed, holds, counts,
-                                   None if version not in self.perturbed else not changed, changed))
+                                   None if version not in self.perturbed else not changed, changed, edge))
         return tuple(rows)
 
     def moves(self, earlier: str, later: str) -> list[Move]:

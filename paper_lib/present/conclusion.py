@@ -45,7 +45,15 @@ def _holds_per_seed(c) -> str:
 
 
 def _objections(claim: str, version: str) -> list[str]:
-    return [f"O{i}" for i, o in enumerate(OBJECTIONS.get(version, ()), 1) if claim in o.claims]
+    """The open objections to ``version`` that bear on a claim."""
+    return [f"O{i}" for i, o in enumerate(OBJECTIONS.get(version, ()), 1) if claim in o.claims and not o.answered]
+
+
+def _edge(c) -> str:
+    if c.edge is None:
+        return "-"
+    where, test = c.edge
+    return f"{where}: {test['measure']} {test['relative margin']:+.0%}"
 
 
 def _why_not(matrix, c, version) -> str:
@@ -63,14 +71,16 @@ def _why_not(matrix, c, version) -> str:
 def conclusion_table(matrix, version: str = claims.CURRENT) -> str:
     """One row per claim: the paper's words, the k, the conclusion with how many seeds give it,
     the models it holds on per seed (what the rule reads), the verdicts' counts over the models
-    (a model whose verdict differs between seeds counts as unstable), the robustness and the open
-    objections to the claim."""
+    (a model whose verdict differs between seeds counts as unstable), the robustness, the model
+    whose deciding test is nearest its threshold with its relative margin (negative: on the failing
+    side), and the open objections to the claim."""
     n = len(matrix.seeds)
     rows = [(c.claim, c.paper, K_WORDS[c.k_name], f"{c.label} ({c.agreeing} of {n} seeds)", _holds_per_seed(c),
-             _counts(c), _robustness(c), ", ".join(_objections(c.claim, version)) or "-")
+             _counts(c), _robustness(c), _edge(c), ", ".join(_objections(c.claim, version)) or "-")
             for c in matrix.conclusions(version)]
     return table(rows, ("claim", "the paper says", "at", "conclusion", f"holds on, seeds {matrix.seeds[0]}-{matrix.seeds[-1]}",
-                        "verdicts over the models (stable over the seeds)", "robustness", "open objections"))
+                        "verdicts over the models (stable over the seeds)", "robustness",
+                        "nearest its threshold (relative margin)", "open objections"))
 
 
 def conclusion(matrix, version: str = claims.CURRENT) -> str:
@@ -105,11 +115,11 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
         bullets.append(f"* {words[label]}: " + "; ".join(items) + ".")
     robust = [c for c in found if c.robust]
     rule = (f"The rule, fixed on 2026-12-23 before any {version} verdict: {claims.CONCLUSION_RULE}.")
-    objections = OBJECTIONS.get(version, ())
+    objections = [(i, o) for i, o in enumerate(OBJECTIONS.get(version, ()), 1) if not o.answered]
     disputed = ("" if not objections else
                 f"**Disputed.** Open objections to {version}, found {ERRATA_FOUND}, answered by no amendment yet "
                 "(each claim's conclusion stands as the rule gives it): "
-                + "; ".join(f"O{i} ({', '.join(o.claims)}): {o.found}" for i, o in enumerate(objections, 1)) + ".")
+                + "; ".join(f"O{i} ({', '.join(o.claims)}): {o.found}" for i, o in objections) + ".")
     return "\n\n".join(part for part in [
         lead, "\n".join(bullets),
         f"{len(robust)} of {len(found)} conclusions are robust to every perturbation "

@@ -223,15 +223,16 @@ def response_table(matrix, earlier: str = "v2", later: str = CURRENT) -> str:
 
 def errata_table(version: str = CURRENT) -> str:
     """The errata to the versions' written texts (:data:`~paper_lib.analysis.claims.protocol.ERRATA`)
-    and the open objections to ``version`` (:data:`~paper_lib.analysis.claims.protocol.OBJECTIONS`),
+    and the objections to ``version``, open or answered (:data:`~paper_lib.analysis.claims.protocol.OBJECTIONS`),
     with who found them and when."""
     errata = table([(f"E{i}", e.version, e.where, e.said, e.correction) for i, e in enumerate(ERRATA, 1)],
                    ("erratum", "version", "where", "it said", "correction"))
-    open_ = table([(f"O{i}", ", ".join(o.claims), o.found, o.remedy) for i, o in enumerate(OBJECTIONS.get(version, ()), 1)],
-                  ("objection", "claims", "found", "what a later version would change"))
+    objections = table([(f"O{i}", ", ".join(o.claims), o.found, o.remedy, o.answered or "open")
+                        for i, o in enumerate(OBJECTIONS.get(version, ()), 1)],
+                       ("objection", "claims", "found", "what a later version would change", "status"))
     return (f"Found {ERRATA_FOUND}.\n\n**Errata.** The texts stay as committed.\n\n{errata}\n\n"
-            f"**Open objections to {version}**, answered by no amendment yet; the conclusion marks their claims "
-            f"as disputed.\n\n{open_}")
+            f"**Objections to {version}.** An open one is answered by no amendment yet, and the conclusion marks "
+            f"its claims as disputed; an answered one was answered by reporting alone.\n\n{objections}")
 
 
 def margins_table(matrix, version: str = CURRENT) -> str:

@@ -590,23 +590,27 @@ ERRATA = (
 
 @dataclass(frozen=True)
 class Objection:
-    """A finding against a version in force that no amendment answers yet: the claims it bears
-    on, what was found, and what a later version would have to change. The conclusion marks
-    these claims as disputed."""
+    """A finding against a version in force: the claims it bears on, what was found, what a later
+    version would have to change, and ``answered``: how it was answered without changing the
+    version (reporting only), or "" while it is open. The conclusion marks the claims of an open
+    objection as disputed."""
 
     claims: tuple[str, ...]
     found: str
     remedy: str
+    answered: str = ""
 
 
-#: The open objections to each version in force (found as :data:`ERRATA_FOUND` says), numbered
-#: O1, ... per version.
+#: The objections to each version in force (found as :data:`ERRATA_FOUND` says), numbered O1, ...
+#: per version.
 OBJECTIONS = {"v3": (
     Objection(("7a",), "the blended baseline compares unsigned bone-length errors; a straight line between two "
               "poses can only shorten a bone, so where a key frame's bone is too long interpolation cancels part "
               "of its error, and the ratio reads the sign of the key frames' errors rather than whether "
               "interpolation deforms",
-              "measure the shortening itself: the blend of the key frames' bone lengths minus the frame's"),
+              "measure the shortening itself (the blend of the key frames' bone lengths minus the frame's); it "
+              "is never negative (the triangle inequality), so the test must be of its size, what 'slight' means, "
+              "on a threshold fixed before it is measured"),
     Objection(("7b",), "patches that keep fewer modes than the space bend bones by projection alone (the "
               "calibration over the patch variance shows the error after projection growing as the patches keep "
               "less), so 7b as measured can hardly hold",
@@ -626,7 +630,9 @@ OBJECTIONS = {"v3": (
               "perturb RUN_STRIDES as every other threshold, or fix the tallied runs on another ground"),
     Objection(("4", "6a"), "a verdict robust to thresholds x0.8 and x1.2 can still sit close to them (the margins "
               "table); the conclusion counts only robust or fragile",
-              "show in the conclusion each claim's smallest relative margin over the models"),
+              "show in the conclusion each claim's smallest relative margin over the models",
+              answered="the conclusion's table shows, per claim, the tallied model nearest its threshold and its "
+                       "relative margin (reporting; no verdict changes)"),
 )}
 
 #: Every version as written, by name.
