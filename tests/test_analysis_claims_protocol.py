@@ -47,8 +47,9 @@ def test_an_erratum_corrects_what_the_matrix_credits_an_amendment_with_and_leave
     a10 = protocol.AMENDMENTS_V3[9]
     assert a10.moves_cells is False and a10.claims == ("runs",)  # as committed
     fixed = protocol.amendments("v3")[9]
-    assert fixed.moves_cells is True and fixed.claims == ("1b", "2b") and fixed.now == a10.now
-    assert protocol.amendments("v2") == protocol.AMENDMENTS  # v2's erratum corrects a text only
+    assert fixed.moves_cells is True and fixed.claims == ("2b",) and fixed.now == a10.now
+    a6 = protocol.AMENDMENTS[5]
+    assert protocol.amendments("v2")[5] == a6  # v2's erratum of A6 corrects a text only
 
 
 def test_every_open_objection_names_claims_of_its_version():

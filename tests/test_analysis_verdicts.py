@@ -168,6 +168,7 @@ def test_the_conclusion_names_each_claim_under_its_label_with_its_robustness():
     text = conclusion.conclusion(m, "v3")
     lead, bullets = text.split("\n\n")[:2]
     assert "on 2 models" in lead and "1 walks, 1 runs" in lead and "2 of 2 show no elbow" in lead
+    assert "does not reproduce: 2 (1 disputed)" in lead  # 1a and 7a fail on every seed; O1 bears on 7a
     reproduces = next(b for b in bullets.splitlines() if b.startswith("* **Reproduces**"))
     assert "4 (" in reproduces and "fragile: tolerance x0.8" in reproduces  # 1 of 2 holds under it: partly
     assert "7a (" in next(b for b in bullets.splitlines() if b.startswith("* **Does not reproduce**"))

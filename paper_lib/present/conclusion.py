@@ -49,6 +49,11 @@ def _objections(claim: str, version: str) -> list[str]:
     return [f"O{i}" for i, o in enumerate(OBJECTIONS.get(version, ()), 1) if claim in o.claims and not o.answered]
 
 
+def _n_disputed(found, version: str) -> int:
+    """How many of the conclusions ``found`` an open objection bears on."""
+    return sum(bool(_objections(c.claim, version)) for c in found)
+
+
 def _edge(c) -> str:
     if c.edge is None:
         return "-"
@@ -96,7 +101,8 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
     lead = (f"Judged by protocol {version} on {len(sets)} models of the CMU captures ({walks} walks, "
             f"{len(sets) - walks} runs), k-means seeds {seeds}, each claim at the k the paper states it for "
             f"({', '.join(f'{kind} {k}' for kind, k in paper.CLUSTERS.items())}), {len(found)} claims: "
-            + "; ".join(f"{label}: {len(by[label])}" for label in CONCLUSIONS if by[label]) + ". "
+            + "; ".join(f"{label}: {len(by[label])}" + (f" ({n} disputed)" if (n := _n_disputed(by[label], version))
+                                                          else "") for label in CONCLUSIONS if by[label]) + ". "
             f"The paper's k is a choice these cost curves do not single out: {elbow['does not hold']} of "
             f"{elbow['tested']} show no elbow at all (claim 1a).")
     words = {REPRODUCES: "**Reproduces**", PARTLY_REPRODUCES: "**Partly reproduces**",
@@ -114,6 +120,7 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
                          + (f"; disputed: {', '.join(disputed)}" if disputed else "") + f"){why}")
         bullets.append(f"* {words[label]}: " + "; ".join(items) + ".")
     robust = [c for c in found if c.robust]
+    disputed_robust = _n_disputed(robust, version)
     rule = (f"The rule, fixed on 2026-12-23 before any {version} verdict: {claims.CONCLUSION_RULE}.")
     objections = [(i, o) for i, o in enumerate(OBJECTIONS.get(version, ()), 1) if not o.answered]
     disputed = ("" if not objections else
@@ -123,6 +130,7 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
     return "\n\n".join(part for part in [
         lead, "\n".join(bullets),
         f"{len(robust)} of {len(found)} conclusions are robust to every perturbation "
-        f"({'; '.join(claims.PERTURBATIONS)}). {rule} The rule reads each seed's verdicts (the table's 'holds on' "
+        f"({'; '.join(claims.PERTURBATIONS)})" + (f", {disputed_robust} of them disputed" if disputed_robust else "")
+        + f". {rule} The rule reads each seed's verdicts (the table's 'holds on' "
         "column); the counts beside them are the verdicts stable over the seeds, a model whose verdict differs "
         "between seeds counted as unstable.", disputed, conclusion_table(matrix, version)] if part)

@@ -568,8 +568,9 @@ ERRATA = (
             "the range is wrong (the table of runs gives each run's strides, some below 1.7) and 02_03 holds more "
             "than 1.8 strides, where a ratio of 1.8 can be reached; v3's A10 tallies it"),
     Erratum("v3", "A10", "moves no verdict of a cell (it changes only which models are tallied)",
-            "the claims judged across models read the tallied runs, so adding 02_03 moves them: A10 bears on 1b "
-            "and 2b, and the matrix credits it with their moves", claims=("1b", "2b"), moves_cells=True),
+            "2b compares the walks with the tallied runs, so adding 02_03 moves it: A10 bears on 2b and the matrix "
+            "credits it with 2b's moves (1b reads the runs too, but its move is A5's: no walk has an elbow)",
+            claims=("2b",), moves_cells=True),
     Erratum("v3", "FIXED_V3", "'Known then' lists what was seen before v3 was written",
             "it omits two things v2's outputs showed: no model had an elbow, so A5's 'not testable unless a walk "
             "and a run have an elbow' was foreseeable for 1b; and 6a failed on walks without a start-up, which A9 "
@@ -585,6 +586,10 @@ ERRATA = (
     Erratum("v3", "RESPONSE, 'cells moved'", "the cells each amendment moved",
             "the column counts the moves on the claims an amendment bears on, not the moves it alone caused: a "
             "move of a claim two amendments bear on (5b: A4 and A6) is listed under both"),
+    Erratum("v2", "A9", "moves no verdict of a cell (it changes only where the runs are headlined)",
+            "2b compares the walks with the tallied runs, and A9 changed them (the run models in place of the "
+            "single takes), so it moved 2b: the matrix credits it with 2b's moves from v1", claims=("2b",),
+            moves_cells=True),
 )
 
 
@@ -613,10 +618,11 @@ OBJECTIONS = {"v3": (
               "on a threshold fixed before it is measured"),
     Objection(("7b",), "patches that keep fewer modes than the space bend bones by projection alone (the "
               "calibration over the patch variance shows the error after projection growing as the patches keep "
-              "less), so 7b as measured can hardly hold",
+              "less, on every model but the pooled 09 runs at the first step), so 7b as measured can hardly hold",
               "judge 7b against the model's own floor: captured frames projected onto their own patch"),
-    Objection(("4",), "the period is also within its tolerance at half the paper's k on most models where claim 4 "
-              "holds (the half-k column beside it), so the verdict does not single out the paper's k",
+    Objection(("4",), "the period is also within its tolerance at half the paper's k on the models where claim 4 "
+              "holds (on the first seed on every one of them; the half-k column beside it), so the verdict does "
+              "not single out the paper's k",
               "contrast k with k/2 in the test, or state claim 4 as 'some k near the paper's'"),
     Objection(("2a",), "diagonal dominance depends on the frame rate: it holds at the capture's 120 fps, not at "
               "the perturbation's 60 fps (it is fragile) nor at the 30 fps diagnostic",
@@ -625,14 +631,14 @@ OBJECTIONS = {"v3": (
               "means no such cycle was observed, not that the risk is absent",
               "word the conclusion of a claim of risk as 'not observed'"),
     Objection(("2b",), f"which runs are tallied rests on RUN_STRIDES ({RUN_STRIDES:g} strides), a threshold no "
-              "perturbation moves, and 02_03 enters just above it: every claim tallied on the runs depends on it, "
-              "and 2b, which compares the walks with the runs, moves with it",
+              "perturbation moves, and 02_03 enters just above it: every conclusion tallied on the runs counts it "
+              "among its models, and 2b, which compares the walks with the runs, moves with it",
               "perturb RUN_STRIDES as every other threshold, or fix the tallied runs on another ground"),
     Objection(("4", "6a"), "a verdict robust to thresholds x0.8 and x1.2 can still sit close to them (the margins "
               "table); the conclusion counts only robust or fragile",
               "show in the conclusion each claim's smallest relative margin over the models",
-              answered="the conclusion's table shows, per claim, the tallied model nearest its threshold and its "
-                       "relative margin (reporting; no verdict changes)"),
+              answered="the conclusion's table shows, per claim, the smallest relative margin of any tallied "
+                       "model's deciding test, and that model (reporting; no verdict changes)"),
 )}
 
 #: Every version as written, by name.
