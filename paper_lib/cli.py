@@ -193,7 +193,7 @@ def build_parser() -> argparse.ArgumentParser:
                                                         "between them is 'unstable' (default 5)")
     p.add_argument("--no-robustness", dest="robustness", action="store_false",
                    help="skip the robustness check (each verdict judged again with every threshold x0.8 and x1.2, the "
-                        "sweep's end shortened, at 60 fps and with seeds 5-9): about a third of the time")
+                        "sweep's end shortened, at 60 fps and with seeds 5-9): about half the time on the walk")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.set_defaults(run=_claims)
 

@@ -70,9 +70,9 @@ class Conclusion:
     """One claim's conclusion (:data:`~paper_lib.analysis.claims.protocol.CONCLUSION_RULE`):
     at its headline k, the conclusion a majority of the seeds give (or "unstable") with how
     many give it, each seed's, on each seed the models it holds on and those that test it (what
-    the rule reads; none for a claim judged across models), the tally of the verdicts over the seeds (:meth:`Matrix.tally`;
-    a claim judged across models: its one verdict's), whether every perturbation gives the same
-    conclusion, and the perturbations that do not."""
+    the rule reads; none for a claim judged across models), the tally of the verdicts over the
+    seeds (:meth:`Matrix.tally`; a claim judged across models: its one verdict's), whether every
+    perturbation gives the same conclusion, the perturbations that do not, and its edge."""
 
     claim: str
     paper: str

@@ -10,8 +10,8 @@ from collections import Counter
 
 from .. import paper
 from ..analysis import claims
-from ..analysis.claims.protocol import (CONCLUSIONS, DOES_NOT_REPRODUCE, ERRATA_FOUND, NOT_TESTABLE_HERE, OBJECTIONS,
-                                        PARTLY_REPRODUCES, REPRODUCES, UNSTABLE)
+from ..analysis.claims.protocol import (CONCLUSION_RULE_FIXED, CONCLUSIONS, DOES_NOT_REPRODUCE, ERRATA_FOUND,
+                                        NOT_TESTABLE_HERE, OBJECTIONS, PARTLY_REPRODUCES, REPRODUCES, UNSTABLE)
 from .tables import table
 
 K_WORDS = {"paper_k": "the paper's k", "natural_k": "the natural k"}
@@ -63,8 +63,9 @@ def _edge(c) -> str:
 
 def _why_not(matrix, c, version) -> str:
     """The most common reasons the models give for not testing a claim (first seed)."""
-    if c.claim in matrix.cross_set(version):
-        return matrix.cross_set(version)[c.claim][c.k_name][2].figures.get("why not testable", "")
+    cross = matrix.cross_set(version)
+    if c.claim in cross:
+        return cross[c.claim][c.k_name][2].figures.get("why not testable", "")
     reasons = Counter()
     for s in matrix.headline_sets(version):
         got = matrix.judged[s][0].claim(c.claim, c.k_name, version)
@@ -79,10 +80,14 @@ def conclusion_table(matrix, version: str = claims.CURRENT) -> str:
     (a model whose verdict differs between seeds counts as unstable), the robustness, the model
     whose deciding test is nearest its threshold with its relative margin (negative: on the failing
     side), and the open objections to the claim."""
+    return _table(matrix, matrix.conclusions(version), version)
+
+
+def _table(matrix, found, version: str) -> str:
     n = len(matrix.seeds)
     rows = [(c.claim, c.paper, K_WORDS[c.k_name], f"{c.label} ({c.agreeing} of {n} seeds)", _holds_per_seed(c),
              _counts(c), _robustness(c), _edge(c), ", ".join(_objections(c.claim, version)) or "-")
-            for c in matrix.conclusions(version)]
+            for c in found]
     return table(rows, ("claim", "the paper says", "at", "conclusion", f"holds on, seeds {matrix.seeds[0]}-{matrix.seeds[-1]}",
                         "verdicts over the models (stable over the seeds)", "robustness",
                         "nearest its threshold (relative margin)", "open objections"))
@@ -121,7 +126,7 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
         bullets.append(f"* {words[label]}: " + "; ".join(items) + ".")
     robust = [c for c in found if c.robust]
     disputed_robust = _n_disputed(robust, version)
-    rule = (f"The rule, fixed on 2026-12-23 before any {version} verdict: {claims.CONCLUSION_RULE}.")
+    rule = f"The rule, fixed on {CONCLUSION_RULE_FIXED} before any {version} verdict: {claims.CONCLUSION_RULE}."
     objections = [(i, o) for i, o in enumerate(OBJECTIONS.get(version, ()), 1) if not o.answered]
     disputed = ("" if not objections else
                 f"**Disputed.** Open objections to {version}, found {ERRATA_FOUND}, answered by no amendment yet "
@@ -133,4 +138,4 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
         f"({'; '.join(claims.PERTURBATIONS)})" + (f", {disputed_robust} of them disputed" if disputed_robust else "")
         + f". {rule} The rule reads each seed's verdicts (the table's 'holds on' "
         "column); the counts beside them are the verdicts stable over the seeds, a model whose verdict differs "
-        "between seeds counted as unstable.", disputed, conclusion_table(matrix, version)] if part)
+        "between seeds counted as unstable.", disputed, _table(matrix, found, version)] if part)

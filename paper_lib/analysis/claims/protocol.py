@@ -354,7 +354,8 @@ PERTURBATIONS = (f"each threshold x {' and x '.join(f'{f:g}' for f in THRESHOLD_
 REPRODUCES, PARTLY_REPRODUCES, DOES_NOT_REPRODUCE, NOT_TESTABLE_HERE = (
     "reproduces", "partly reproduces", "does not reproduce", "not testable here")
 CONCLUSIONS = (REPRODUCES, PARTLY_REPRODUCES, DOES_NOT_REPRODUCE, UNSTABLE, NOT_TESTABLE_HERE)
-#: How the verdicts of v3 become the conclusion (fixed on 2026-12-23, before any v3 verdict).
+#: How the verdicts of v3 become the conclusion, and when it was fixed (before any v3 verdict).
+CONCLUSION_RULE_FIXED = "2026-12-23"
 CONCLUSION_RULE = (
     "Per claim and per k-means seed, over the models v3 judges at the k the paper states the claim for: it reproduces "
     "when it holds on more than half of the models that can test it; it does not reproduce when it holds, or partly "

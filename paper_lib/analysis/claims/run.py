@@ -309,8 +309,9 @@ def perturbed_verdicts(judged, alt_seeds=None, resampled=None, version: str = CU
 
 
 def nearest_margin(per_seed, seeds) -> dict | None:
-    """The deciding test nearest its threshold (:attr:`~.core.Claim.nearest`) over several seeds' :class:`~.core.Claim` (``seeds``
-    names each one's k-means seed), as JSON with its seed; None when no seed applied one."""
+    """The deciding test nearest its threshold (:attr:`~.core.Claim.nearest`) over several
+    seeds' :class:`~.core.Claim` (``seeds`` names each one's k-means seed), as JSON with its
+    seed; None when no seed applied one."""
     best = [(margin_order(t), i, t)
             for i, c in enumerate(per_seed) if c.verdict != NOT_TESTABLE for t in [c.nearest] if t is not None]
     if not best:
@@ -324,8 +325,8 @@ def summary(judged: list[Judgement], version: str = CURRENT, perturbed: dict | N
     ``id`` ("5a"), ``number`` (5), ``part``, ``statement``, ``headline`` (the k name the paper
     states it at), ``verdicts`` and ``per_seed`` keyed by k name, ``figures`` (the first
     seed's numbers, or the reason the claim is not testable); for a version that states its
-    margins (:data:`~.protocol.ROBUSTNESS`), ``margin`` (the deciding test nearest its threshold over
-    the seeds) and, given the ``perturbed`` verdicts (:func:`perturbed_verdicts`), ``robust`` (no
+    margins (:data:`~.protocol.ROBUSTNESS`), ``margin`` (the deciding test nearest its threshold
+    over the seeds) and, given the ``perturbed`` verdicts (:func:`perturbed_verdicts`), ``robust`` (no
     perturbation changes the verdict) and ``perturbed``."""
     stable = across_seeds(judged, version)
     rows = []
