@@ -202,7 +202,8 @@ COMMANDS = ((("--help",), 5, "help"), (("fit", "16_32", "--json"), 5, "fit"), ((
 
 def _source_at(commit: str) -> Path:
     """The package and its trial registry as they were at ``commit`` (``git archive``), in a
-    temporary folder."""
+    temporary folder, reading this checkout's cache of captures (so that both sides time the same
+    files, and the old side needs no network)."""
     import tempfile
 
     root = Path(__file__).resolve().parents[1]
@@ -210,6 +211,9 @@ def _source_at(commit: str) -> Path:
     archive = subprocess.run(["git", "-C", str(root), "archive", commit, "paper_lib", "data"], capture_output=True,
                              check=True)
     subprocess.run(["tar", "-x", "-C", str(folder)], input=archive.stdout, check=True)
+    cache = root / "data" / "cache"
+    if cache.is_dir():
+        (folder / "data" / "cache").symlink_to(cache, target_is_directory=True)
     return folder
 
 
@@ -219,8 +223,13 @@ def _process(source: Path, args):
     env.pop("LOKY_MAX_CPU_COUNT", None)
 
     def once():
-        subprocess.run([sys.executable, "-m", "paper_lib", *args], cwd=source, env=env, check=True,
-                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        done = subprocess.run([sys.executable, "-m", "paper_lib", *args], cwd=source, env=env,
+                              stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        if done.returncode:
+            # the timed command's own one-line error, not a traceback of the benchmark
+            why = (done.stderr.strip().splitlines() or ["no message"])[-1]
+            raise SystemExit(f"bench: python -m paper_lib {' '.join(args)} failed with the code of {source} "
+                             f"(exit {done.returncode}): {why}")
 
     return once
 
