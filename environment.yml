@@ -7,6 +7,8 @@ channels:
 dependencies:
   - python=3.11
   - pip
+  # paper_lib's fuzzy k-means kernel is C (paper_lib/method/_fuzzy.c), built by pip install
+  - c-compiler
   - pip:
       - -c constraints.txt
       - numpy==2.4.6
@@ -36,3 +38,5 @@ dependencies:
       - numpydoc==1.11.0
       - furo==2025.12.19
       - trame-pyvista==0.3.6
+      - hmmlearn==0.3.3
+      - scikit-fuzzy==0.5.0

@@ -101,7 +101,7 @@ def model_comparison():
     from .data import load_trial
     from .method import MotionModel
     from .method.clustering import cost_curve
-    from .method.csspdm import fuzzy_c_means
+    from .method.fuzzy_kmeans import fuzzy_kmeans
 
     walk = load_trial("16_32")
     B = MotionModel(n_clusters=2, k_max=3).fit(walk).reduced_
@@ -128,10 +128,11 @@ def model_comparison():
           f"(target >= {TARGETS['against_sklearn']}: {_met(ratio >= TARGETS['against_sklearn'])})")
 
     centres = cost_curve(B, K_MAX, N_INIT, 0).centres
-    sweep = _time(lambda: [fuzzy_c_means(B, centres[k - 1]) for k in range(2, K_MAX + 1)], 3)
-    iters = [fuzzy_c_means(B, centres[k - 1])[2] for k in range(2, K_MAX + 1)]
+    sweep = _time(lambda: [fuzzy_kmeans(B, centres[k - 1]) for k in range(2, K_MAX + 1)], 3)
+    fits = [fuzzy_kmeans(B, centres[k - 1]) for k in range(2, K_MAX + 1)]
     print(f"fuzzy k-means at k = 2..{K_MAX} from the cost curve's centres (the claims' sweep): {sweep:.3f} s, "
-          f"{sum(iters)} iterations; {sum(i == 300 for i in iters)} of {len(iters)} fits stop at the 300-iteration cap")
+          f"{sum(f.evaluations for f in fits)} plain-step evaluations; {sum(not f.converged for f in fits)} of "
+          f"{len(fits)} fits stop at the cap before converging")
     start = statistics.median(_worker_start() for _ in range(3))
     print(f"starting one worker process and importing the claims in it: {start:.2f} s (median of 3), against "
           f"{fit:.2f} s for the whole fit of the walk: a single fit runs in its own process")

@@ -109,7 +109,7 @@ def _figures(args):
         print(f"no notebooks in {NOTEBOOK_DIR}")
     missing = {p: missing_requirements(p) for p in paths}
     for path in [p for p in paths if missing[p]]:
-        print(f"skipping {path.name}: needs {', '.join(missing[path])} (pip install -c constraints.txt -e '.[peers]')")
+        print(f"skipping {path.name}: needs {', '.join(missing[path])} (pip install -c constraints.txt -e '.[dev]')")
     paths = [p for p in paths if not missing[p]]
     if args.jobs is not None and args.jobs < 1:
         raise PaperLibError(f"--jobs must be at least 1, got {args.jobs}")

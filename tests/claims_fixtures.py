@@ -72,7 +72,8 @@ def sweep(ratio, cv=None):
     """A sweep over k = 2, 3, ... with the given model/data period ratios."""
     ks = np.arange(2, 2 + len(ratio))
     return claims.KSweep(ks, np.asarray(ratio, dtype=float) - 1,
-                         np.zeros(len(ks)) if cv is None else np.asarray(cv, dtype=float), np.full(len(ks), 4))
+                         np.zeros(len(ks)) if cv is None else np.asarray(cv, dtype=float), np.full(len(ks), 4),
+                         np.ones(len(ks), dtype=bool))
 
 
 PERIODIC = Toy([loop(range(4), 5)], data_period=20)

@@ -3,8 +3,8 @@
 The paper's chain is a hard-clustered, first-order Markov chain. A Gaussian HMM learns the
 clusters (emission means and covariances) and the transitions jointly by EM. Started from
 our CSSPDM (patch means and covariances) and our transition matrix, does it keep the same
-cycle and dwell times? Optional: ``pip install -c constraints.txt -e .[peers]``; :func:`available` says whether
-hmmlearn is installed.
+cycle and dwell times? hmmlearn is a dev dependency (``make setup`` installs it); a plain
+``pip install`` of the package leaves it out, and :func:`available` says whether it is installed.
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ def fit_hmm(model, n_iter: int = 50, random_state: int = 0, ridge: float = 1e-3)
     """A full-covariance GaussianHMM fitted to the model's reduced sequences, initialised
     from its patches and chain. Returns (hmm, Viterbi labels, MarkovChain of ``hmm.transmat_``)."""
     if not available():
-        raise PaperLibError("hmmlearn is not installed: pip install -c constraints.txt -e '.[peers]'")
+        raise PaperLibError("hmmlearn is not installed: pip install -c constraints.txt -e '.[dev]'")
     from hmmlearn.hmm import GaussianHMM
 
     B, k = model.reduced_, model.n_clusters_

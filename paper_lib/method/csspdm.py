@@ -1,7 +1,8 @@
 """The Constrained Shape Space PDM: step 5 (paper section 3.2, Figs. 1 and 7).
 
 Fuzzy k-means (fuzzy c-means, Bezdek 1981) at the natural k splits the reduced data into
-clusters, seeded from the k-means centres; every frame joins the cluster of its largest
+clusters, seeded from the k-means centres and run to its fixed point
+(:mod:`~paper_lib.method.fuzzy_kmeans`); every frame joins the cluster of its largest
 membership, and each cluster gets its own PCA: a local linear patch with its mean, modes
 and +-c sqrt(lambda) bounds, drawn as a rectangle in the paper's Figure 7.
 
@@ -19,72 +20,10 @@ import numpy as np
 from .. import paper
 from .._ties import first_max, first_min
 from ._threads import one_thread
+from .fuzzy_kmeans import fuzzy_kmeans
 from .kmeans import kmeans
 from ..errors import ParameterError
 from .._validation import as_data_matrix, check_range
-
-
-#: Fuzzy k-means' stopping rule: it stops at the first iteration in which no centre moves by
-#: more than ``TOL`` in any coordinate of the reduced space (its units: the PDM's mode
-#: coefficients), and after ``MAX_ITER`` iterations in any case. On the walk most fits at
-#: k >= 5 reach the cap with centres still moving (see README, "Fuzzy k-means").
-MAX_ITER, TOL = 300, 1e-7
-
-
-def _power(x, p: float, out):
-    """x ** p into ``out``; the exponents of fuzziness 2 as numpy's own reciprocal and square,
-    several times faster than its power (which has no fast path for them)."""
-    if p == -1.0:
-        return np.reciprocal(x, out=out)
-    if p == 2.0:
-        return np.square(x, out=out)
-    return np.power(x, p, out=out)
-
-
-def fuzzy_c_means(B, centres, m: float = 2.0, max_iter: int = MAX_ITER, tol: float = TOL):
-    """Fuzzy c-means from initial centres. Returns (centres, memberships (n, k), iterations).
-
-    Each iteration takes the squared distances ``d_ik = |b_i - c_k|^2``, the memberships
-    ``u_ik = d_ik^(-1/(m-1)) / sum_j d_ij^(-1/(m-1))``, and the new centres, the u^m-weighted means
-    of the frames; the memberships returned are those the last centres were computed from.
-    Every frame and cluster at once, in a few passes over one (n, k) array: the distances are
-    one matrix product (``-2 b.c + |b|^2 + |c|^2``), each frame's sum over clusters a second, and
-    the weighted sums of the frames a third, with each frame's normalisation
-    ``(1 / sum_j d_ij^(-1/(m-1)))^m`` put on the frame rather than on its n x k weights. Stops by
-    the rule of :data:`TOL` and :data:`MAX_ITER`.
-    """
-    B = np.ascontiguousarray(B, dtype=float)
-    C = np.array(centres, dtype=float)
-    (n, t), k = B.shape, len(C)
-    # A frame (almost) on a centre takes (almost) all its membership; the distances are floored
-    # where d^(-m/(m-1)) would pass 1e300, so that no weight overflows.
-    lowest = 10.0 ** (-300.0 * (m - 1.0) / m)
-    frames = np.hstack([B, np.ones((n, 1)), np.einsum("ij,ij->i", B, B)[:, None]])  # (b, 1, |b|^2)
-    right = np.ones((t + 2, k))  # (-2 c, |c|^2, 1) per centre
-    weighted = np.hstack([B, np.ones((n, 1))])  # sum_i w_ik (b_i, 1): the means' numerators and denominators
-    # Every array of the loop made once: an iteration is a few microseconds of arithmetic per
-    # cluster, and allocating would cost as much.
-    D, W, ones, row, row_m = np.empty((n, k)), np.empty((n, k)), np.ones(k), np.empty(n), np.empty(n)
-    scaled, new, diff = np.empty((n, t + 1)), np.empty((k, t)), np.empty((k, t))
-    for it in range(1, max_iter + 1):
-        np.multiply(C.T, -2, out=right[:t])
-        np.multiply(C, C, out=diff)
-        diff.sum(axis=1, out=right[t])
-        np.matmul(frames, right, out=D)
-        np.maximum(D, lowest, out=D)
-        _power(D, -1.0 / (m - 1.0), out=D)  # d^(-1/(m-1))
-        np.matmul(D, ones, out=row)
-        np.reciprocal(row, out=row)  # u_ik = D_ik row_i
-        _power(D, m, out=W)
-        np.multiply(weighted, _power(row, m, out=row_m)[:, None], out=scaled)
-        sums = W.T @ scaled  # sum_i u_ik^m (b_i, 1)
-        np.divide(sums[:, :t], sums[:, t:], out=new)
-        np.subtract(new, C, out=diff)
-        shift = np.abs(diff, out=diff).max()
-        C, new = new, C
-        if shift < tol:
-            break
-    return C, D * row[:, None], it
 
 
 @dataclass(frozen=True)
@@ -151,7 +90,9 @@ class CSSPDM:
 
     Attributes
     ----------
-    centres_ (k, t), memberships_ (n, k), labels_ (n,), patches_ (tuple of Patch).
+    centres_ (k, t), memberships_ (n, k), labels_ (n,), patches_ (tuple of Patch);
+    fuzzy_ : :class:`~paper_lib.method.fuzzy_kmeans.FuzzyFit`, the fuzzy k-means fit (its
+    objective, plain-step evaluations and whether it converged).
     """
 
     def __init__(self, n_clusters: int, fuzziness: float = 2.0, bound: float = paper.BOUND,
@@ -179,7 +120,8 @@ class CSSPDM:
             elif np.shape(start) != (self.n_clusters, B.shape[1]):
                 raise ParameterError(f"start must be {self.n_clusters} centres of {B.shape[1]} values; got "
                                      f"shape {np.shape(start)}")
-            self.centres_, self.memberships_, self.n_iter_ = fuzzy_c_means(B, start, self.fuzziness)
+            self.fuzzy_ = fuzzy_kmeans(B, start, self.fuzziness)
+        self.centres_, self.memberships_ = self.fuzzy_.centres, self.fuzzy_.memberships
         self.labels_ = first_max(self.memberships_, axis=1)  # a tie goes to the lower cluster
         self.patches_ = tuple(
             fit_patch(B[self.labels_ == k], np.flatnonzero(self.labels_ == k), self.bound,

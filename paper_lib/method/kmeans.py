@@ -1,13 +1,16 @@
 """k-means with k-means++ seeding, the ``n_init`` restarts of one k as one computation: the
 engine of step 4's cost curve (paper section 3.2, Fig. 6) and of the CSSPDM's start.
 
-Why it exists. The cost curve fits k = 1..k_max with 10 restarts each, and the claims fit
-hundreds of such curves. On a few hundred frames of a few modes the arithmetic of one
-scikit-learn ``KMeans`` fit is microseconds, but each call costs milliseconds of overhead:
-parameter validation, thread-pool control, and one ``euclidean_distances`` call per k-means++
-centre, each a few microseconds of arithmetic behind Python. Here the restarts of one k run
-side by side as arrays over restarts (restarts x frames x clusters), so the overhead is paid
-once per k-means++ centre and once per Lloyd iteration for all ten.
+Why it exists. The cost curve fits k = 1..k_max with 10 restarts each, the claims fit
+hundreds of such curves, and the claims' sweep to k = 90 fits ten restarts at each k above the
+curve's k_max. On a few hundred frames of a few modes the arithmetic of one scikit-learn
+``KMeans`` fit is microseconds, but each call costs milliseconds of overhead: parameter
+validation, thread-pool control, and one ``euclidean_distances`` call per k-means++ centre.
+Here k-means++ and Lloyd's iterations of every restart run in one compiled kernel
+(``_kmeans.c``, eight frames at a time), several times faster than the same steps as numpy
+arrays over restarts; a restart in which a cluster goes empty is finished in numpy
+(:func:`_relocating_lloyd`), whose relocation order (numpy's ``argpartition``) is
+scikit-learn's by construction.
 
 What it computes is scikit-learn's ``KMeans(n_clusters=k, n_init=1, random_state=stream)``
 fitted once per restart from one shared ``numpy.random.RandomState`` ``stream`` (scikit-learn
@@ -15,12 +18,13 @@ fitted once per restart from one shared ``numpy.random.RandomState`` ``stream`` 
 
 * the data are centred on their mean first, as scikit-learn does;
 * k-means++ (Arthur & Vassilvitskii 2007, greedy with ``2 + int(log k)`` local trials, as
-  ``sklearn.cluster._kmeans._kmeans_plusplus``): each restart draws from the stream in
+  ``sklearn.cluster._kmeans._kmeans_plusplus``; a distance is the sum of the coordinates'
+  squared differences, where scikit-learn expands it as ``|x|^2 + |p|^2 - 2 x.p``): each restart draws from the stream in
   scikit-learn's order, one ``choice`` for the first centre (one uniform number), then
   ``uniform(size=n_local_trials)`` for each further centre, so that restart r draws the numbers
   right after restart r - 1's, and every restart starts where scikit-learn's would;
-* Lloyd's iterations as ``sklearn.cluster._k_means_lloyd``: each frame to the centre of least
-  ``|c|^2 - 2 x.c`` (the first on a tie); each centre the sum of its frames in frame order times
+* Lloyd's iterations as ``sklearn.cluster._k_means_lloyd``: each frame to the nearest centre
+  (scikit-learn: the least ``|c|^2 - 2 x.c``; the first on a tie); each centre the sum of its frames in frame order times
   1 / their count; a cluster left empty takes the frame farthest from its centre (scikit-learn's
   relocation); stop when no label changes, or when the summed squared centre shift is within
   ``tol`` x the data's mean variance (``tol`` = 1e-4), and then label the frames once more
@@ -35,8 +39,9 @@ reaching one partition cannot swap on a CPU that rounds differently.
 How it is checked. ``tests/test_method_kmeans.py`` fits every registered trial's reduced data
 at k = 1..48 both ways, this module and scikit-learn restart by restart, and requires the same
 best cost (relative 1e-9), the same labels and the same centres (1e-9); and checks the seeding's
-draws against scikit-learn's own ``_kmeans_plusplus``. Only the last bits can differ (the
-distances' sums are BLAS's); a decision that turns on them (a frame equidistant from two centres
+draws against scikit-learn's own ``_kmeans_plusplus``. Only the last bits can differ
+(scikit-learn's distances are BLAS products, ours sums in one fixed order, the same on every
+CPU); a decision that turns on them (a frame equidistant from two centres
 within rounding) is the one way the two could part, and none does on these data.
 """
 
@@ -49,6 +54,7 @@ import numpy as np
 from .._ties import first_min
 from .._validation import as_data_matrix, check_range
 from ..errors import ParameterError
+from . import _kmeans
 
 #: scikit-learn's defaults for Lloyd's iterations: the cap, and the tolerance on the summed
 #: squared centre shift as a fraction of the data's mean variance.
@@ -78,6 +84,16 @@ def _row_norms(X) -> np.ndarray:
     return np.einsum("...i,...i->...", X, X)
 
 
+def _layout(X):
+    """The centred frames for the kernels: X (n, t) as rows of coordinates, padded with zero
+    frames to a multiple of eight (never read as frames), and as rows (n, t); and the padded n."""
+    n, t = X.shape
+    npad = 8 * ((n + 7) // 8)
+    XT = np.zeros((t, npad))
+    XT[:, :n] = X.T
+    return XT, np.ascontiguousarray(X, dtype=float), npad
+
+
 def kmeans_plusplus(X, k: int, n_init: int, stream: np.random.RandomState) -> np.ndarray:
     """The indices (n_init, k) of the frames k-means++ takes as initial centres on centred data
     X, restart after restart from ``stream`` (see the module docstring)."""
@@ -86,32 +102,11 @@ def kmeans_plusplus(X, k: int, n_init: int, stream: np.random.RandomState) -> np
     draws = stream.random_sample(n_init * (1 + (k - 1) * trials)).reshape(n_init, -1)
     cdf = np.full(n, 1.0 / n).cumsum()  # RandomState.choice(n, p=uniform weights)
     cdf /= cdf[-1]
-    # |p - x|^2 = -2 p.x + |p|^2 + |x|^2 (scikit-learn's euclidean_distances) as one product
-    # of (p, |p|^2, 1) with (-2 x, 1, |x|^2), floored at 0.
-    xx = _row_norms(X)
-    points = np.hstack([X, xx[:, None], np.ones((n, 1))])
-    frames = np.vstack([-2 * X.T, np.ones((1, n)), xx[None]])
-    rows = np.arange(n_init)
-    ids = np.empty((n_init, k), dtype=np.intp)
+    ids = np.empty((n_init, k), dtype=np.int64)
     ids[:, 0] = cdf.searchsorted(draws[:, 0], side="right")
-    closest = np.maximum(points[ids[:, 0]] @ frames, 0)  # (n_init, n)
-    potential = closest.sum(axis=1)
-    candidates = np.empty((n_init, trials), dtype=np.intp)
-    for c in range(1, k):
-        targets = draws[:, 1 + (c - 1) * trials:1 + c * trials] * potential[:, None]
-        cumulative = np.cumsum(closest, axis=1)
-        for r in rows:
-            candidates[r] = cumulative[r].searchsorted(targets[r])
-        np.minimum(candidates, n - 1, out=candidates)  # rounding can put a draw past the end
-        d = points[candidates] @ frames  # (n_init, trials, n)
-        np.maximum(d, 0, out=d)
-        np.minimum(closest[:, None, :], d, out=d)
-        potentials = d.sum(axis=2)
-        best = np.argmin(potentials, axis=1)
-        potential = potentials[rows, best]
-        closest = d[rows, best]
-        ids[:, c] = candidates[rows, best]
-    return ids
+    XT, X, npad = _layout(X)
+    _kmeans.seed(XT, X, n, npad, t, k, n_init, trials, draws, ids)
+    return ids.astype(np.intp, copy=False)
 
 
 def _labels(X1, C) -> np.ndarray:
@@ -168,9 +163,27 @@ def _relocate_and_average(X, labels, old, sums, counts):
 
 
 def lloyd(X, C, tol: float, max_iter: int = MAX_ITER):
-    """Lloyd's iterations from centres C (restarts, k, t) on centred data X, every restart at
-    once, each stopping by its own test (see the module docstring). Returns (centres, labels
-    (restarts, n), costs (restarts,), iterations (restarts,))."""
+    """Lloyd's iterations from centres C (restarts, k, t) on centred data X, each restart
+    stopping by its own test (see the module docstring). Returns (centres, labels (restarts, n),
+    costs (restarts,), iterations (restarts,)). Each restart runs in the compiled kernel; one in
+    which a cluster goes empty runs again in :func:`_relocating_lloyd`."""
+    start = np.array(C, dtype=float)
+    r, k, t = start.shape
+    n = len(X)
+    C = start.copy()
+    labels, costs = np.empty((r, n), dtype=np.int64), np.empty(r)
+    n_iter, status = np.empty(r, dtype=np.int64), np.zeros(r, dtype=np.int64)
+    XT, X, npad = _layout(X)
+    _kmeans.lloyd(XT, X, n, npad, t, k, r, float(tol), int(max_iter), C, labels, costs, n_iter, status)
+    empty = np.flatnonzero(status)
+    if len(empty):
+        C[empty], labels[empty], costs[empty], n_iter[empty] = _relocating_lloyd(X, start[empty], tol, max_iter)
+    return C, labels.astype(np.intp, copy=False), costs, n_iter.astype(int, copy=False)
+
+
+def _relocating_lloyd(X, C, tol: float, max_iter: int = MAX_ITER):
+    """:func:`lloyd` in numpy, every restart at once, with scikit-learn's relocation of empty
+    clusters (whose order is numpy's ``argpartition``'s, so it stays in numpy)."""
     C = np.array(C, dtype=float)
     r, k, t = C.shape
     n = len(X)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import fuzzy_kmeans
 from .periods import EQUAL_PERIOD
 
 
@@ -12,6 +13,11 @@ def warnings(model) -> list[str]:
     """One-line diagnostics of what a model (:class:`~paper_lib.method.at_k.ModelAtK`) cannot be
     trusted for, each naming what to try."""
     out = []
+    fuzzy = model.csspdm_.fuzzy_
+    if not fuzzy.converged:
+        out.append(f"fuzzy k-means stopped at its cap of {fuzzy.evaluations} plain steps before converging (its last "
+                   f"step moved a centre by {fuzzy.shift:.1e} of the data's spread, the rule asks "
+                   f"{fuzzy_kmeans.TOL:g}): the clusters are not a fuzzy k-means solution; try another k or seed")
     if model.data_period_frames_ is None:
         out.append("the motion is not periodic (its reduced trajectory shows no period): the model "
                    "period says nothing about the data; synthesize with mode 'sample'")
@@ -51,5 +57,8 @@ def summary(model) -> dict:
         "order": int(model.order),
         "period_error": None if error is None else round(float(error), 4),
         "dropped_reference_pose": [bool(m.dropped_reference_pose) for m in model.motions_],
+        "fuzzy_kmeans": {"converged": bool(model.csspdm_.fuzzy_.converged),
+                         "evaluations": int(model.csspdm_.fuzzy_.evaluations),
+                         "objective": round(float(model.csspdm_.fuzzy_.objective), 6)},
         "warnings": warnings(model),
     }

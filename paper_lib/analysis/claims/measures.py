@@ -290,6 +290,7 @@ class KSweep:
     period_error: np.ndarray  # NaN where the chain has no cycle (or the motion no period)
     spacing_cv: np.ndarray
     cycle_length: np.ndarray
+    converged: np.ndarray  # whether the fuzzy k-means at k met its stopping rule
 
     @property
     def period_ratio(self) -> np.ndarray:
@@ -299,7 +300,8 @@ class KSweep:
     def upto(self, k_max: int) -> "KSweep":
         """The sweep's k up to ``k_max``."""
         keep = self.ks <= k_max
-        return KSweep(self.ks[keep], self.period_error[keep], self.spacing_cv[keep], self.cycle_length[keep])
+        return KSweep(self.ks[keep], self.period_error[keep], self.spacing_cv[keep], self.cycle_length[keep],
+                      self.converged[keep])
 
 
 def sweep_range(model) -> range:
@@ -320,7 +322,8 @@ def k_sweep(model, ks=None) -> KSweep:
     at = [model.space_.at(k, **model.settings) for k in ks]
     errors = [m.period_error() for m in at]  # None: no cycle (NaN in the sweep's array)
     return KSweep(np.array(ks), np.array([np.nan if e is None else e for e in errors]),
-                  np.array([key_frame_spacing(m) for m in at]), np.array([len(m.cycle_) for m in at]))
+                  np.array([key_frame_spacing(m) for m in at]), np.array([len(m.cycle_) for m in at]),
+                  np.array([m.csspdm_.fuzzy_.converged for m in at]))
 
 
 def k_enter(sweep: KSweep, tolerance: float = PERIOD_TOLERANCE):

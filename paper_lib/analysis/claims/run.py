@@ -218,8 +218,12 @@ def judge(model, kind: str | None, versions=None, perturb: bool = True) -> Judge
     diagnostics = ({DIAGNOSTIC: {name: _judge_one("v2", "2a", given, k, given.resampled) for name, k in ks.items()}}
                    if "v2" in versions else {})
     strides = None if model.data_period_frames_ is None else m.strides(model)
+    capped = given.sweep.ks[~given.sweep.converged]
+    warnings = tuple(model.warnings()) + ((f"fuzzy k-means stopped at its cap before converging at k = "
+                                           f"{', '.join(map(str, capped))} of the sweep: those models are not fuzzy "
+                                           f"k-means solutions",) if len(capped) else ())
     return Judgement(ks, claims, given.sweep.upto(min(SWEEP_K_MAX, model.n_frames_ - 1)), m.elbow_strength(model.cost_curve_),
-                     tuple(model.warnings()), diagnostics, values, perturbed, strides, model.space_.random_state)
+                     warnings, diagnostics, values, perturbed, strides, model.space_.random_state)
 
 
 def across(claim: str, walks: dict, runs: dict, version: str = CURRENT, **thresholds) -> Claim:
