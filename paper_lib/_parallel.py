@@ -25,19 +25,33 @@ def available_cores() -> int:
     return cpu_count()
 
 
-def run_tasks(function, tasks, n_jobs: int | None = None) -> list:
+def run_tasks(function, tasks, n_jobs: int | None = None, progress=None) -> list:
     """``[function(*task) for task in tasks]`` on ``n_jobs`` cores (None: every available one;
     never more than there are tasks; 1: in this process only), this process one of them; the
     results in task order. ``function`` must be importable (a module's top-level function); an
-    exception in any task is raised here."""
+    exception in any task is raised here. ``progress``, when given, is called with (tasks
+    finished, tasks) as each one finishes."""
     tasks = list(tasks)
     jobs = min(n_jobs or available_cores(), len(tasks))
+    lock, finished = threading.Lock(), 0
+
+    def tick(_=None):
+        nonlocal finished
+        if progress is not None:
+            with lock:
+                finished += 1
+                progress(finished, len(tasks))
+
     if jobs <= 1:
-        return [function(*task) for task in tasks]
+        results = []
+        for task in tasks:
+            results.append(function(*task))
+            tick()
+        return results
     from joblib.externals.loky import get_reusable_executor
 
     executor = get_reusable_executor(max_workers=jobs - 1)
-    lock, todo, futures = threading.Lock(), iter(range(len(tasks))), {}
+    todo, futures = iter(range(len(tasks))), {}
 
     def take():
         with lock:
@@ -50,6 +64,7 @@ def run_tasks(function, tasks, n_jobs: int | None = None) -> list:
             if i is None:
                 return
             futures[i] = executor.submit(function, *tasks[i])
+        futures[i].add_done_callback(tick)
         futures[i].add_done_callback(feed)
 
     for _ in range(jobs - 1):
@@ -57,6 +72,7 @@ def run_tasks(function, tasks, n_jobs: int | None = None) -> list:
     results = [None] * len(tasks)
     while (i := take()) is not None:
         results[i] = function(*tasks[i])
+        tick()
     with lock:  # every task is taken: the workers' futures are all there
         mine = dict(futures)
     for i, future in mine.items():

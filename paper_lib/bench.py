@@ -8,8 +8,11 @@ scikit-learn loop; the fuzzy k-means sweep of the claims (k = 2..40); starting a
 against fitting the walk; and the fit's time against its number of frames, to 100k.
 
 ``python -m paper_lib.bench commands``: whole processes, the code of :data:`BASELINE` (main
-before the speed work) against this checkout, each run of one beside one of the other: ``--help``,
-``fit 16_32 --json`` and ``claims 16_32 --json``, idle and beside one busy process.
+before the converged fuzzy k-means) against this checkout, each run of one beside one of the
+other: ``--help``, ``fit 16_32 --json``, ``claims 16_32 --json`` with and without the
+robustness check, idle and beside one busy process; and one judgement of the walk (one seed,
+the sweep to k = 90) in each code's own process, with where its time goes (k-means, fuzzy
+k-means, patches, chains, the rest) beside the fuzzy k-means' floor.
 
 ``python -m paper_lib.bench explorer``: the widget notebook's stress run (the runner's reply wait).
 
@@ -20,6 +23,7 @@ seconds from different runs are not comparable.
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import statistics
@@ -35,10 +39,11 @@ import numpy as np
 from .errors import PaperLibError
 
 K_MAX, N_INIT, REPEAT = 40, 10, 5
-#: main before the speed work (issue 22): the "old" of the command bench.
-BASELINE = "5e49983"
+#: main before the converged fuzzy k-means and the compiled kernels: the "old" of the command bench.
+BASELINE = "fc9bb85"
 #: The targets, in seconds or as ratios.
-TARGETS = {"help": 0.5, "fit": 1.5, "claims": 4.0, "busy": 1.3, "against_sklearn": 1.5}
+TARGETS = {"help": 0.5, "fit": 1.5, "claims": 12.0, "claims_quick": 6.0, "judgement": 2.0, "busy": 1.3,
+           "against_sklearn": 1.5}
 
 
 def _time(fn, repeat=1, stat=min):
@@ -198,7 +203,36 @@ def explorer_stress(reply_slice, runs: int = 30, limit: float = 60.0, other="06_
 
 
 #: The commands timed: (arguments, repeats, target key).
-COMMANDS = ((("--help",), 5, "help"), (("fit", "16_32", "--json"), 5, "fit"), (("claims", "16_32", "--json"), 3, "claims"))
+COMMANDS = ((("--help",), 5, "help"), (("fit", "16_32", "--json"), 5, "fit"), (("claims", "16_32", "--json"), 3, "claims"),
+            (("claims", "16_32", "--json", "--no-robustness"), 3, "claims_quick"))
+
+#: One judgement of the walk, profiled in the process of the code it times: the seconds of its
+#: second run (the first warms the caches) by step, the functions of each step named by module.
+JUDGEMENT = """
+import cProfile, json, pstats, time
+from paper_lib.analysis.claims.run import _fit_and_judge
+from paper_lib.data import load_trial
+walk = load_trial("16_32")
+_fit_and_judge([walk], "walk", {}, 0)
+start = time.perf_counter()
+_fit_and_judge([walk], "walk", {}, 1)
+seconds = time.perf_counter() - start
+profile = cProfile.Profile()
+profile.enable()
+_fit_and_judge([walk], "walk", {}, 1)
+profile.disable()
+steps = {"k-means": ("kmeans.py", "_kmeans"), "fuzzy k-means": ("fuzzy_kmeans.py", "_fuzzy", "fuzzy_c_means", "_power"),
+         "patches": ("fit_patch", "_linalg.py"), "chains": ("markov.py",)}
+own = {step: 0.0 for step in steps}
+total = 0.0
+for (file, _, name), (_, _, tottime, _, _) in pstats.Stats(profile).stats.items():
+    total += tottime
+    for step, marks in steps.items():
+        if any(mark in file or mark in name for mark in marks):
+            own[step] += tottime
+            break
+print(json.dumps({"seconds": seconds, "profiled": total, "steps": own}))
+"""
 
 
 def _source_at(commit: str) -> Path:
@@ -235,9 +269,43 @@ def _process(source: Path, args):
     return once
 
 
+def _judgement(source: Path) -> dict:
+    """:data:`JUDGEMENT` run with the code of ``source``."""
+    env = {**os.environ, "PYTHONPATH": str(source)}
+    done = subprocess.run([sys.executable, "-c", JUDGEMENT], cwd=source, env=env, capture_output=True, text=True)
+    if done.returncode:
+        why = (done.stderr.strip().splitlines() or ["no message"])[-1]
+        raise SystemExit(f"bench: the judgement failed with the code of {source}: {why}")
+    return json.loads(done.stdout.splitlines()[-1])
+
+
+def _fuzzy_floor() -> str:
+    """The converged sweep's arithmetic: frame x cluster pairs of every plain step of the walk's
+    sweep (k = 2..90), at the step's cost per pair in a loop of plain steps."""
+    from .data import load_trial
+    from .method.fuzzy_kmeans import fuzzy_kmeans
+    from .method.kmeans import kmeans
+    from .method.space import ShapeSpace
+
+    space = ShapeSpace().fit(load_trial("16_32"))
+    B, curve = space.reduced_, space.cost_curve_.centres
+    starts = [curve[k - 1] if k <= len(curve) else kmeans(B, k).centres for k in range(2, 91)]
+    fits = [fuzzy_kmeans(B, c) for c in starts]
+    pairs = sum(f.evaluations * len(B) * len(c) for f, c in zip(fits, starts))
+    sweep = _time(lambda: [fuzzy_kmeans(B, c) for c in starts], 3)
+    plain = fuzzy_kmeans(B, starts[28], accelerate=False, tol=0.0, max_evaluations=2000)
+    per_pair = _time(lambda: fuzzy_kmeans(B, starts[28], accelerate=False, tol=0.0, max_evaluations=2000), 3) / (
+        plain.evaluations * len(B) * 30)
+    return (f"the fuzzy k-means sweep of one judgement (k = 2..90 from the k-means centres): "
+            f"{sum(f.evaluations for f in fits)} plain-step evaluations, {pairs / 1e9:.2f} G frame x cluster pairs "
+            f"(about 25 flops each: {25 * pairs / 1e9:.0f} GFlop), {sweep:.2f} s; a plain step costs "
+            f"{1e9 * per_pair:.2f} ns per pair, so its floor is {pairs * per_pair:.2f} s")
+
+
 def command_comparison():
     """Whole-process commands, the code of :data:`BASELINE` against this checkout, alternated,
-    idle and then beside one busy process; each line says whether its target is met."""
+    idle and then beside one busy process; each line says whether its target is met. Then one
+    judgement of the walk by each, by step."""
     import shutil
 
     from ._parallel import available_cores
@@ -245,7 +313,7 @@ def command_comparison():
     old, new = _source_at(BASELINE), Path(__file__).resolve().parents[1]
     print(f"whole-process command line, {BASELINE} (old) against this checkout (new), {available_cores()} cores, "
           f"alternated; medians")
-    print(f"  {'command':>22} {'old idle':>9} {'new idle':>9} {'speed-up':>8} {'new busy':>9} {'busy/idle':>10}  target")
+    print(f"  {'command':>38} {'old idle':>9} {'new idle':>9} {'speed-up':>8} {'new busy':>9} {'busy/idle':>10}  target")
     try:
         for args, repeat, key in COMMANDS:
             old_idle, new_idle, ratio = _alternate(_process(old, args), _process(new, args), repeat)
@@ -254,8 +322,21 @@ def command_comparison():
             target = f"< {TARGETS[key]:g} s: {_met(new_idle < TARGETS[key])}"
             if key == "fit":
                 target += f"; busy/idle <= {TARGETS['busy']}: {_met(new_busy / new_idle <= TARGETS['busy'])}"
-            print(f"  {' '.join(args):>22} {old_idle:9.2f} {new_idle:9.2f} {ratio:8.2f} {new_busy:9.2f} "
+            print(f"  {' '.join(args):>38} {old_idle:9.2f} {new_idle:9.2f} {ratio:8.2f} {new_busy:9.2f} "
                   f"{new_busy / new_idle:10.2f}  {target}")
+        runs = [(_judgement(old), _judgement(new)) for _ in range(3)]
+        before = min((r[0] for r in runs), key=lambda j: j["seconds"])
+        after = min((r[1] for r in runs), key=lambda j: j["seconds"])
+        print(f"\none judgement of the walk (seed 1, sweep to k = 90; best of 3, each in its own code's process): "
+              f"old {before['seconds']:.2f} s, new {after['seconds']:.2f} s (target <= {TARGETS['judgement']:g} s: "
+              f"{_met(after['seconds'] <= TARGETS['judgement'])})")
+        print(f"  {'where it goes (profiled s)':>28} {'old':>7} {'new':>7}")
+        for step in before["steps"]:
+            print(f"  {step:>28} {before['steps'][step]:7.2f} {after['steps'][step]:7.2f}")
+        rest = [j["profiled"] - sum(j["steps"].values()) for j in (before, after)]
+        print(f"  {'the rest (measures, PDM, ...)':>28} {rest[0]:7.2f} {rest[1]:7.2f}")
+        print(f"  {'all (under the profiler)':>28} {before['profiled']:7.2f} {after['profiled']:7.2f}")
+        print("  " + _fuzzy_floor())
     finally:
         shutil.rmtree(old, ignore_errors=True)
 

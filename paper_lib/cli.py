@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import json
 import sys
+from contextlib import contextmanager
 from pathlib import Path
 
 from .errors import PaperLibError
@@ -44,13 +45,13 @@ def _claims(args):
     kind = args.kind or kind_of(args.motions)
     if args.seeds < 1:
         raise PaperLibError(f"--seeds must be at least 1, got {args.seeds}")
-    if args.k is not None:
-        raise PaperLibError("claims are judged at the paper's k and at the natural k: --k does not apply")
     motions = motions_of(args.motions)
     seeds = range(args.seed, args.seed + args.seeds)
     if not args.json:
         print(f"judging claims 1-7 by protocol {args.protocol} on {len(seeds)} k-means seed(s)...", flush=True)
-    result = claims.report(args.motions, motions, kind, seeds, args.protocol, args.robustness, **_params(args))
+    with _progress_bar("fits judged") as progress:
+        result = claims.report(args.motions, motions, kind, seeds, args.protocol, args.robustness, progress,
+                               **_params(args))
     if args.json:
         print(strict_json(result))
         return
@@ -64,6 +65,21 @@ def _claims(args):
               f"{c['statement']}{mark}")
     for warning in result["warnings"]:
         print(f"warning: {warning}")
+
+
+@contextmanager
+def _progress_bar(unit: str):
+    """A progress bar on stderr (where stderr is a terminal: tqdm's own rule), as a callable
+    taking (done, total); stdout stays the command's output."""
+    from tqdm import tqdm
+
+    with tqdm(total=None, unit="", desc=unit, file=sys.stderr, disable=None, leave=False) as bar:
+        def update(done, total):
+            bar.total = total
+            bar.n = done
+            bar.refresh()
+
+        yield update
 
 
 def strict_json(obj) -> str:
@@ -140,13 +156,17 @@ def _site(args):
 
 
 class _Parser(argparse.ArgumentParser):
-    """argparse with one-line errors (no usage block), exit status 2."""
+    """argparse with one-line errors (no usage block), exit status 2, and no abbreviated options
+    (claims has no --k: an abbreviation would read it as --k-max or --kind)."""
+
+    def __init__(self, *args, **kwargs):
+        super().__init__(*args, **{"allow_abbrev": False, **kwargs})
 
     def error(self, message):
         self.exit(2, f"{self.prog}: error: {message} (see --help)\n")
 
 
-def _model_options(p):
+def _model_options(p, k: bool = True):
     from .method.model import PARAMETERS as D  # the defaults, as the model's signature writes them
     from .method.shapes import ALIGNMENTS
 
@@ -155,7 +175,8 @@ def _model_options(p):
     p.add_argument("--alignment", default=D["alignment"], choices=ALIGNMENTS)
     p.add_argument("--variance-kept", type=float, default=D["variance_kept"],
                    help=f"variance kept by the linear PDM (default {D['variance_kept']:g})")
-    p.add_argument("--k", type=int, default=D["n_clusters"], help="number of clusters (default: the natural k)")
+    if k:  # claims chooses its own k: the paper's and the natural
+        p.add_argument("--k", type=int, default=D["n_clusters"], help="number of clusters (default: the natural k)")
     p.add_argument("--k-max", type=int, default=None,
                    help=f"largest k of the cost curve (default {D['k_max']}; claims: the protocol's)")
     p.add_argument("--fps", type=float, default=D["fps"], help="resample to this frame rate first")
@@ -181,7 +202,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("claims", help="judge the paper's claims 1-7 on one model of the motions, at the "
                                       "paper's k and at the natural k")
-    _model_options(p)
+    _model_options(p, k=False)
     p.add_argument("--kind", choices=["run", "walk"], default=None,
                    help="whose paper k applies (default: from the trials' descriptions; a BVH path's kind is unknown, "
                         "and it is judged at the natural k only)")

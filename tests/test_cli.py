@@ -173,3 +173,19 @@ def test_a_command_imports_only_what_it_uses(args, allowed):
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     loaded = set(eval(out.stdout.strip().splitlines()[-1]))
     assert not {m for m in loaded if m.startswith(heavy) and not m.startswith(allowed)}, sorted(loaded)
+
+
+def test_an_unknown_trial_is_named_with_the_registered_ones():
+    out = run("claims", "99_99")
+    assert out.returncode == 2 and "Traceback" not in out.stderr
+    assert "99_99 is not a registered trial" in out.stderr and "16_32" in out.stderr
+
+
+def test_claims_offers_no_k_since_it_chooses_its_own():
+    from paper_lib.cli import build_parser
+
+    claims = build_parser()._subparsers._group_actions[0].choices["claims"]
+    options = {o for action in claims._actions for o in action.option_strings}
+    assert "--k" not in options and "--k-max" in options
+    assert "--k" in {o for a in build_parser()._subparsers._group_actions[0].choices["fit"]._actions
+                     for o in a.option_strings}

@@ -150,8 +150,13 @@ def load_trial(trial_id: str, **read_options) -> Motion:
 
 
 def motions_of(items) -> list[Motion]:
-    """Trial ids (of the registry) or BVH paths to motions."""
+    """Trial ids (of the registry) or BVH paths to motions. An item that is neither a registered
+    trial nor an existing file is an error naming the registered trials."""
     trials = registry()
+    for x in items:
+        if x not in trials and not Path(x).is_file():
+            raise UnknownTrialError(f"{x} is not a registered trial (data/trials.tsv lists "
+                                    f"{', '.join(sorted(trials))}) nor a BVH file")
     return [load_trial(x) if x in trials else read_bvh(x) for x in items]
 
 

@@ -21,9 +21,9 @@
 
 /* One build for every x86-64: the two hot loops are compiled for AVX-512, AVX2 and the
  * baseline, the widest the CPU has chosen when the module loads (the results are the same). */
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
+#if !defined(HOT) && defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
 #define HOT __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
+#elif !defined(HOT) /* -DHOT= builds one code path, for checking that each gives the same bits */
 #define HOT
 #endif
 

@@ -16,9 +16,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#if defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
+#if !defined(HOT) && defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
 #define HOT __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
+#elif !defined(HOT) /* -DHOT= builds one code path, for checking that each gives the same bits */
 #define HOT
 #endif
 

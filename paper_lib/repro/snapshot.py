@@ -79,11 +79,12 @@ def _cell(v) -> str:
 
 
 def moved(before: dict, after: dict) -> str:
-    """Markdown: what differs between two snapshots, table by table."""
+    """Markdown: what differs between two snapshots, table by table: the verdicts that changed
+    (a measured value that moved without changing its verdict is counted, not listed)."""
     out = []
 
-    def table(title, header, rows):
-        out.append(f"**{title}**: {len(rows)} moved.\n")
+    def table(title, header, rows, note=""):
+        out.append(f"**{title}**: {len(rows)} moved{note}.\n")
         if rows:
             out.append("| " + " | ".join(header) + " |")
             out.append("|" + "---|" * len(header))
@@ -94,21 +95,36 @@ def moved(before: dict, after: dict) -> str:
     for name in sorted(set(before["sets"]) | set(after["sets"])):
         b, a = before["sets"].get(name, {}), after["sets"].get(name, {})
         for field in ("k", "strides", "period_error"):
-            if b.get(field) != a.get(field):
-                rows.append((name, field, b.get(field), a.get(field)))
-    table("Natural k, strides and periods per seed", ("set", "what", "before", "after"), rows)
-    table("Verdict cells (one seed)", ("set", "version", "claim", "k", "seed", "before", "after"),
-          [(*k, _cell(b and b[0]), _cell(a and a[0])) for k, b, a in _rows(before["cells"], after["cells"], 5)])
+            for seed, (x, y) in enumerate(zip(b.get(field) or [], a.get(field) or [])):
+                if x == y:
+                    continue
+                if isinstance(x, dict):
+                    rows += [(name, seed, f"{field} at {k}", x.get(k), y.get(k)) for k in sorted(set(x) | set(y))
+                             if x.get(k) != y.get(k)]
+                else:
+                    rows.append((name, seed, field, x, y))
+    table("Natural k, strides and the model's period error (model / data - 1) per seed",
+          ("set", "seed", "what", "before", "after"), rows)
+    cells = _rows(before["cells"], after["cells"], 5)
+    changed = [(*k, b and b[0], a and a[0]) for k, b, a in cells if (b and b[0]) != (a and a[0])]
+    table("Verdict cells (one model, claim, k and seed)", ("set", "version", "claim", "k", "seed", "before", "after"),
+          changed, f" ({len(cells) - len(changed)} more moved only in their measured value)")
+    summary = {}
+    for name, version, claim, k_name, seed, b, a in changed:
+        summary.setdefault((version, claim, k_name), {}).setdefault(f"{b} -> {a}", 0)
+        summary[(version, claim, k_name)][f"{b} -> {a}"] += 1
+    table("Verdict cells that changed, counted per version, claim and k", ("version", "claim", "k", "changes"),
+          [(*key, "; ".join(f"{n} {change}" for change, n in sorted(c.items()))) for key, c in sorted(summary.items())])
     table("Verdicts over the seeds", ("set", "version", "claim", "k", "before", "after"),
-          [(*k, _cell(b and b[0]), _cell(a and a[0])) for k, b, a in _rows(before["stable"], after["stable"], 4)])
+          [(*k, b and b[0], a and a[0]) for k, b, a in _rows(before["stable"], after["stable"], 4)])
     table("Robustness verdicts", ("set", "version", "claim", "k", "perturbation", "before", "after"),
-          [(*k, _cell(b and b[0]), _cell(a and a[0])) for k, b, a in _rows(before["perturbed"], after["perturbed"], 5)])
+          [(*k, b and b[0], a and a[0]) for k, b, a in _rows(before["perturbed"], after["perturbed"], 5)])
     conclusion_rows = []
     for version in sorted(set(before["conclusions"]) | set(after["conclusions"])):
         conclusion_rows += [((version, *k), b, a) for k, b, a in
                             _rows(before["conclusions"].get(version, []), after["conclusions"].get(version, []), 2)]
     table("Conclusions", ("version", "claim", "k", "before", "after"),
-          [(*k, _cell(b and f"{b[0]} ({b[1]} seeds, robust {b[3]})"), _cell(a and f"{a[0]} ({a[1]} seeds, robust {a[3]})"))
+          [(*k, b and f"{b[0]} ({b[1]} seeds, robust {b[3]})", a and f"{a[0]} ({a[1]} seeds, robust {a[3]})")
            for k, b, a in conclusion_rows])
     across = []
     for version in sorted(set(before["across"]) | set(after["across"])):

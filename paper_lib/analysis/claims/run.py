@@ -248,9 +248,10 @@ def judge_seeds(sets, seeds=SEEDS, n_jobs=None, versions=None, perturb=True, **p
     return judge_batches([(sets, seeds, versions, perturb, params)], n_jobs)[0]
 
 
-def judge_batches(batches, n_jobs=None) -> list[list[list[Judgement]]]:
+def judge_batches(batches, n_jobs=None, progress=None) -> list[list[list[Judgement]]]:
     """Several :func:`judge_seeds` in one pool of processes: each batch is (sets, seeds,
-    versions, perturb, params); per batch, one list of judgements per set, in seed order."""
+    versions, perturb, params); per batch, one list of judgements per set, in seed order.
+    ``progress``: called with (fits judged, fits) as each finishes."""
     from ..._parallel import run_tasks
 
     tasks, shapes = [], []
@@ -260,7 +261,7 @@ def judge_batches(batches, n_jobs=None) -> list[list[list[Judgement]]]:
             raise ParameterError("seeds must name at least one seed")
         tasks += [(motions, kind, params, s, versions, perturb) for motions, kind in sets for s in seeds]
         shapes.append((len(sets), len(seeds)))
-    done, out = run_tasks(_fit_and_judge, tasks, n_jobs), []
+    done, out = run_tasks(_fit_and_judge, tasks, n_jobs, progress), []
     for n_sets, n_seeds in shapes:
         out.append([done[i * n_seeds:(i + 1) * n_seeds] for i in range(n_sets)])
         done = done[n_sets * n_seeds:]
@@ -357,18 +358,19 @@ UNKNOWN_KIND = ("the kind of motion is not known (a BVH path has no description)
 
 
 def report(names, motions, kind: str | None, seeds, version: str = CURRENT, robustness: bool = True,
-           **params) -> dict:
+           progress=None, **params) -> dict:
     """Every claim on one model of ``motions`` (named ``names``) per k-means seed, as the plain
     JSON of ``python -m paper_lib claims``: the kind, the k judged at, the claims of ``version``
     (:func:`summary`) and the model's warnings; for the current version with ``robustness``,
     each verdict judged again under the protocol's perturbations (``robust``, ``perturbed``;
-    the refits, seeds 5-9 and 60 fps, in the same pool of processes)."""
+    the refits, seeds 5-9 and 60 fps, in the same pool of processes). ``progress``: as
+    :func:`judge_batches`'s."""
     seeds = list(seeds)
     robust = robustness and version in ROBUSTNESS
     batches = [([(motions, kind)], seeds, (version,), robust, params)]
     if robust:
         batches += robustness_batches([(motions, kind)], version, seeds, **params)
-    done = judge_batches(batches)
+    done = judge_batches(batches, progress=progress)
     judged = done[0][0]
     perturbed = perturbed_verdicts(judged, done[1][0], done[2][0], version) if robust else None
     first = judged[0]
