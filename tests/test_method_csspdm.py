@@ -53,3 +53,15 @@ def test_a_shape_inside_two_patches_goes_to_the_lower_one_whatever_the_rounding(
         for noise in (0.0, 1e-15, -1e-15):  # another CPU's last bits
             _, which = cs.closest_allowable((B[frame] * (1 + noise))[None])
             assert which[0] == lowest
+
+
+def test_patches_fitted_on_first_use_are_the_last_fits_and_share_its_means():
+    B = loop(seed=3)[:, :3]
+    model = CSSPDM(6).fit(B)
+    means = model.means_
+    assert len(model.patches_) == 6
+    np.testing.assert_array_equal(means, [p.mean for p in model.patches_])
+    model.n_clusters = 4
+    model.fit(B)  # a refit forgets the patches and means of the last one
+    assert len(model.patches_) == 4 and model.means_.shape == (4, 3)
+    np.testing.assert_array_equal(model.means_, [B[model.labels_ == k].mean(axis=0) for k in range(4)])

@@ -106,3 +106,21 @@ def test_the_same_start_gives_the_same_bits():
 def test_bad_input_raises_clear_errors(call, message):
     with pytest.raises(ParameterError, match=message):
         call(data())
+
+
+@pytest.mark.parametrize("trial", ["16_32", "16_35", "09_01"])
+def test_on_real_trials_squarem_reaches_the_plain_fixed_point_or_one_as_low(trial):
+    """Every k from 2 to 3 x the paper's k on a walk and two runs (all eleven trials:
+    ``python -m paper_lib.repro.fuzzy_reference``, in the module docstring's counts): SQUAREM
+    converges on every fit, reaches the plain iteration's labels on most, and where it finds
+    another fixed point its objective is within 0.5% of the reference's (observed at most 0.23%,
+    as often below as above)."""
+    from paper_lib.repro.fuzzy_reference import compare, counts
+
+    rows = compare(trial)
+    c = counts(rows)
+    assert c["unconverged"] == 0, "a SQUAREM fit reached the safety net"
+    assert c["same"] >= 0.9 * c["fits"], c
+    worst = max(r.objective / r.objective_plain - 1 for r in rows)
+    assert worst <= 5e-3, (trial, worst)
+    assert c["evaluations"] * 4 < c["evaluations_plain"], c

@@ -14,6 +14,7 @@ to the bounds, and keeps the nearest result.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -123,17 +124,27 @@ class CSSPDM:
             self.fuzzy_ = fuzzy_kmeans(B, start, self.fuzziness)
         self.centres_, self.memberships_ = self.fuzzy_.centres, self.fuzzy_.memberships
         self.labels_ = first_max(self.memberships_, axis=1)  # a tie goes to the lower cluster
-        self.patches_ = tuple(
-            fit_patch(B[self.labels_ == k], np.flatnonzero(self.labels_ == k), self.bound,
-                      self.patch_variance_kept, centre=self.centres_[k])
-            for k in range(self.n_clusters)
-        )
+        self._B = B
+        for lazy in ("patches_", "means_"):  # a refit forgets the last fit's
+            self.__dict__.pop(lazy, None)
         return self
 
-    @property
+    def _members(self, k: int) -> np.ndarray:
+        return self._B[self.labels_ == k]
+
+    @cached_property
+    def patches_(self) -> tuple:
+        """One :class:`Patch` per cluster, fitted on first use: the claims' sweep over k reads
+        only the clusters' means, and their local PCAs were a fifth of its time."""
+        return tuple(fit_patch(self._members(k), np.flatnonzero(self.labels_ == k), self.bound,
+                               self.patch_variance_kept, centre=self.centres_[k]) for k in range(self.n_clusters))
+
+    @cached_property
     def means_(self) -> np.ndarray:
-        """The patch means (k, t): the cluster means the key frames are taken from."""
-        return np.array([p.mean for p in self.patches_])
+        """The patch means (k, t): the cluster means the key frames are taken from (an empty
+        cluster's, its fuzzy centre), as :func:`fit_patch` computes them."""
+        return np.array([m.mean(axis=0) if len(m) else self.centres_[k]
+                         for k, m in ((k, self._members(k)) for k in range(self.n_clusters))])
 
     def closest_allowable(self, B):
         """(closest allowable points, index of the patch each came from) for rows of B."""

@@ -40,7 +40,9 @@ fits of every registered trial at k = 2 .. 3 x the paper's k, for an eighth of t
 12 one with a higher objective (at most 0.23% higher), mostly at k >= 45: a fixed point of a
 non-convex objective is not unique, and an extrapolated step can cross into a neighbouring
 basin, down or up (``python -m paper_lib.repro.fuzzy_reference`` prints every one; without the
-step cap it was 808, 34 and 22).
+step cap it was 808, 34 and 22). The plain iteration itself reaches the safety net on two fits
+(02_03 at k = 34 and 35, where SQUAREM converges in 2,905 and 2,030 evaluations); no SQUAREM fit
+does.
 
 **The cap is a safety net.** :data:`MAX_EVALUATIONS` plain steps; a fit that reaches it
 returns ``converged=False``, which the model reports in its warnings, never silently.

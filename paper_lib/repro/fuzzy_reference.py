@@ -42,6 +42,7 @@ class Comparison:
     objective_plain: float
     labels_differ: int
     converged: bool
+    converged_plain: bool
 
     @property
     def outcome(self) -> str:
@@ -67,16 +68,17 @@ def compare(trial_id: str, ks=None, space: ShapeSpace | None = None) -> list[Com
         fast, plain = fuzzy_kmeans(B, start), fuzzy_kmeans(B, start, accelerate=False)
         differ = int((first_max(fast.memberships, axis=1) != first_max(plain.memberships, axis=1)).sum())
         rows.append(Comparison(trial_id, k, len(B), fast.evaluations, plain.evaluations, fast.objective,
-                               plain.objective, differ, fast.converged and plain.converged))
+                               plain.objective, differ, fast.converged, plain.converged))
     return rows
 
 
 def counts(rows) -> dict:
-    """How many fits agree, found another fixed point no higher, or a higher one; and how many
-    evaluations each iteration spent in all."""
+    """How many fits agree, found another fixed point no higher, or a higher one; how many of
+    each iteration's fits reached the safety net; and the evaluations each spent in all."""
     outcomes = [r.outcome for r in rows]
     return {"fits": len(rows), **{o: outcomes.count(o) for o in ("same", "lower", "higher")},
             "unconverged": sum(not r.converged for r in rows),
+            "unconverged_plain": sum(not r.converged_plain for r in rows),
             "evaluations": sum(r.evaluations for r in rows),
             "evaluations_plain": sum(r.evaluations_plain for r in rows)}
 
