@@ -17,7 +17,7 @@ JOBS ?= $(shell $(PYTHON) -c "import os; print(len(os.sched_getaffinity(0)))" 2>
 
 setup: $(STAMP)
 
-$(STAMP): pyproject.toml constraints.txt $(wildcard paper_lib/method/*.c)
+$(STAMP): pyproject.toml constraints.txt $(wildcard paper_lib/method/*.c paper_lib/method/*.h)
 	@echo "setting up $(VENV) from the pins in pyproject.toml and constraints.txt (uv: about 20 s with a warm cache)"
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --disable-pip-version-check uv==$(UV_VERSION)

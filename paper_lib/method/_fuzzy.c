@@ -17,32 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define LANES 8
-
-/* One build for every x86-64: the two hot loops are compiled for AVX-512, AVX2 and the
- * baseline, the widest the CPU has chosen when the module loads (the results are the same). */
-#if !defined(HOT) && defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
-#define HOT __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#elif !defined(HOT) /* -DHOT= builds one code path, for checking that each gives the same bits */
-#define HOT
-#endif
-
-/* Eight frames at a time in the hot loops, written with the compiler's vector type: one
- * 512-bit register, two 256-bit or four 128-bit ones, as the CPU has; the operations are
- * elementwise, so their results do not depend on which. */
-typedef double v8 __attribute__((vector_size(8 * sizeof(double))));
-typedef long long lanes __attribute__((vector_size(8 * sizeof(long long))));
-
-static inline __attribute__((always_inline)) v8 load8(const double *p)
-{
-    v8 v;
-    memcpy(&v, p, sizeof v);
-    return v;
-}
-
-static inline __attribute__((always_inline)) void store8(double *p, v8 v) { memcpy(p, &v, sizeof v); }
-
-static inline __attribute__((always_inline)) double pairwise(v8 a) { return ((a[0] + a[1]) + (a[2] + a[3])) + ((a[4] + a[5]) + (a[6] + a[7])); }
+#include "_simd.h"
 
 /* The squared distance of frame i to the centre c (k x q), in groups of four coordinates, in order. */
 static inline double distance(const double *X, Py_ssize_t n, int t, const double *c, Py_ssize_t i)
@@ -76,7 +51,7 @@ HOT static void weights(const double *X, Py_ssize_t n, int t, const double *C, P
             }
             /* the floor, as a mask: where d < lowest, lowest */
             const lanes low = d < floor8;
-            d = (v8)(((lanes)d & ~low) | ((lanes)floor8 & low));
+            d = pick(d, floor8, low);
             if (m == 2.0) {
                 const v8 v = 1.0 / d;
                 store8(w + i, v);

@@ -16,24 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#if !defined(HOT) && defined(__GNUC__) && defined(__x86_64__) && defined(__linux__)
-#define HOT __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#elif !defined(HOT) /* -DHOT= builds one code path, for checking that each gives the same bits */
-#define HOT
-#endif
-
-/* Eight frames at a time (see _fuzzy.c): elementwise, so the same on any vector width. */
-typedef double v8 __attribute__((vector_size(8 * sizeof(double))));
-typedef long long l8 __attribute__((vector_size(8 * sizeof(long long))));
-
-static inline __attribute__((always_inline)) v8 load8(const double *p)
-{
-    v8 v;
-    memcpy(&v, p, sizeof v);
-    return v;
-}
-
-static inline __attribute__((always_inline)) void store8(double *p, v8 v) { memcpy(p, &v, sizeof v); }
+#include "_simd.h"
 
 /* The squared distances of the frames 8i..8i+7 to the point p (t), in scikit-learn's order. */
 static inline __attribute__((always_inline)) v8 distance8(const double *XT, Py_ssize_t npad, int t,
@@ -63,13 +46,13 @@ HOT static double distances(const double *XT, Py_ssize_t npad, int t, const doub
         v8 d = distance8(XT, npad, t, p, i);
         if (floor) {
             const v8 f = load8(floor + i);
-            const l8 less = f < d;
-            d = (v8)(((l8)d & ~less) | ((l8)f & less));
+            const lanes less = f < d;
+            d = pick(d, f, less);
         }
         total += d;
         store8(out + i, d);
     }
-    return ((total[0] + total[1]) + (total[2] + total[3])) + ((total[4] + total[5]) + (total[6] + total[7]));
+    return pairwise(total);
 }
 
 /* Each frame's nearest centre of C (k x t), the first on a tie. */
@@ -78,12 +61,12 @@ HOT static void nearest(const double *XT, Py_ssize_t npad, int t, const double *
 {
     for (Py_ssize_t i = 0; i < npad; i += 8) {
         v8 best = distance8(XT, npad, t, C, i);
-        l8 label = {0};
+        lanes label = {0};
         for (Py_ssize_t c = 1; c < k; c++) {
             const v8 d = distance8(XT, npad, t, C + c * t, i);
-            const l8 less = d < best;
-            best = (v8)(((l8)best & ~less) | ((l8)d & less));
-            label = (label & ~less) | ((l8){c, c, c, c, c, c, c, c} & less);
+            const lanes less = d < best;
+            best = pick(best, d, less);
+            label = (label & ~less) | ((lanes){c, c, c, c, c, c, c, c} & less);
         }
         for (int l = 0; l < 8; l++) labels[i + l] = label[l];
     }
