@@ -10,6 +10,8 @@ cycle and dwell times? hmmlearn is a dev dependency (``make setup`` installs it)
 from __future__ import annotations
 
 import importlib.util
+import logging
+from contextlib import contextmanager
 
 import numpy as np
 
@@ -17,13 +19,33 @@ from ..errors import PaperLibError
 from ..method.markov import MarkovChain
 
 
+@contextmanager
+def _quiet(logger: str):
+    log = logging.getLogger(logger)
+    level = log.level
+    log.setLevel(logging.ERROR)
+    try:
+        yield
+    finally:
+        log.setLevel(level)
+
+
 def available() -> bool:
     return importlib.util.find_spec("hmmlearn") is not None
 
 
-def fit_hmm(model, n_iter: int = 50, random_state: int = 0, ridge: float = 1e-3):
+#: EM runs until the log-likelihood gains less than TOL in one iteration (hmmlearn's rule; a fall,
+#: which its covariance floor can cause near the end, stops it too); N_ITER is a safety net that a
+#: fit reaching raises on. Until 2026-12-25 EM stopped after 50 iterations, before it converged
+#: (about 90 on the walk at k = 30), where the walk's cycle came out 19 states or 20 as the BLAS
+#: kernels rounded; converged, it is 20 on every kernel set.
+TOL, N_ITER = 1e-6, 2000
+
+
+def fit_hmm(model, n_iter: int = N_ITER, random_state: int = 0, ridge: float = 1e-3, tol: float = TOL):
     """A full-covariance GaussianHMM fitted to the model's reduced sequences, initialised
-    from its patches and chain. Returns (hmm, Viterbi labels, MarkovChain of ``hmm.transmat_``)."""
+    from its patches and chain, by EM to convergence (:data:`TOL`). Returns (hmm, Viterbi
+    labels, MarkovChain of ``hmm.transmat_``)."""
     if not available():
         raise PaperLibError("hmmlearn is not installed: pip install -c constraints.txt -e '.[dev]'")
     from hmmlearn.hmm import GaussianHMM
@@ -35,7 +57,7 @@ def fit_hmm(model, n_iter: int = 50, random_state: int = 0, ridge: float = 1e-3)
         members = B[p.members]
         c = np.cov(members.T) if len(members) > t else np.zeros((t, t))
         covars.append(c + ridge * np.trace(np.cov(B.T)) / t * np.eye(t))
-    hmm = GaussianHMM(n_components=k, covariance_type="full", n_iter=n_iter, random_state=random_state,
+    hmm = GaussianHMM(n_components=k, covariance_type="full", n_iter=n_iter, tol=tol, random_state=random_state,
                       init_params="", params="stmc")
     hmm.startprob_ = np.full(k, 1.0 / k)
     # A small floor keeps every transition learnable; EM cannot revive an exact zero.
@@ -44,7 +66,10 @@ def fit_hmm(model, n_iter: int = 50, random_state: int = 0, ridge: float = 1e-3)
     hmm.means_ = model.patch_means_
     hmm.covars_ = np.array(covars)
     lengths = list(model.sequence_lengths_)
-    hmm.fit(B, lengths)
+    with _quiet("hmmlearn"):  # its "not converging" line is the stop the docstring of TOL describes
+        hmm.fit(B, lengths)
+    if hmm.monitor_.iter >= n_iter:
+        raise PaperLibError(f"the HMM's EM stopped at n_iter={n_iter} before converging (tol={tol}): raise n_iter")
     labels = hmm.predict(B, lengths)
     chain = MarkovChain.from_transitions(hmm.transmat_, occupancy=np.bincount(labels, minlength=k))
     return hmm, labels, chain
@@ -69,4 +94,5 @@ def compare(model, **options) -> dict:
         "ours: mean dwell on cycle (fr)": round(float(ours_dwell.mean()), 2),
         "HMM: mean dwell on cycle (fr)": round(float(hmm_dwell.mean()), 2) if cycle else None,
         "label agreement (adjusted Rand)": round(float(adjusted_rand_score(model.labels_, labels)), 3),
+        "HMM: EM iterations to converge": int(hmm.monitor_.iter),
     }
