@@ -15,9 +15,15 @@ OUTCOME_HEADERS = ("setting", "modes t", "natural k", "k", "cycle length", "data
                    "model period (fr)", "period error")
 
 
+def as_cell(value) -> str:
+    """A value as the text of one Markdown table cell: a ``|`` in it (``|period error|``) is
+    escaped, so that it does not end the cell."""
+    return str(value).replace("|", "\\|")
+
+
 def table(rows, headers=("item", "paper", "ours", "why they differ")) -> str:
-    """A Markdown table; every cell is turned into text."""
-    cells = [list(map(str, headers))] + [[str(c) for c in r] for r in rows]
+    """A Markdown table; every cell is turned into text (:func:`as_cell`)."""
+    cells = [[as_cell(h) for h in headers]] + [[as_cell(c) for c in r] for r in rows]
     lines = ["| " + " | ".join(cells[0]) + " |", "|" + "---|" * len(headers)]
     lines += ["| " + " | ".join(r) + " |" for r in cells[1:]]
     return "\n".join(lines)
