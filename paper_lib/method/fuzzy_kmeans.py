@@ -49,8 +49,8 @@ returns ``converged=False``, which the model reports in its warnings, never sile
 
 **The plain step is compiled C** (``_fuzzy.c``, built by ``pip install``): the distances and
 weights in one pass over the clusters x frames array, eight frames at a time, the weighted sums
-of the frames in a second, about 1.3 ns per frame and cluster, some ten times numpy's seven
-passes over the same array. C rather than numba: ``import numba`` costs 0.7-1.0 s and the
+of the frames in a second: about 0.85 ns per frame and cluster, where numpy's seven passes over
+the same array took about 3 ns. C rather than numba: ``import numba`` costs 0.7-1.0 s and the
 first call of a cached function another 0.9-1.1 s in every process, which alone would break a
 fit's 1.5 s budget. The kernel never reassociates a sum and never fuses a multiply-add (built
 with ``-ffp-contract=off``); every sum runs in one fixed order, so a fit gives the same bits on
