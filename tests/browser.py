@@ -167,9 +167,10 @@ def _serve(folder: Path):
 
 def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
     """Every page of a built site in Chromium. Returns per page its console errors, failed
-    requests, requests to any other host, unloaded images and the lines of its text that are a
-    Markdown table left unrendered (:func:`raw_table_lines`); per 3D viewer the standard
-    deviation of its canvas's pixels; and where the two screenshots went."""
+    requests, requests to any other host, unloaded images, the lines of its text that are a
+    Markdown table left unrendered (:func:`raw_table_lines`), its output boxes wider than their
+    box (:data:`WIDE_OUTPUTS`) and any widget shown as its text (:data:`WIDGET_REPR`); per 3D
+    viewer the standard deviation of its canvas's pixels; and where the two screenshots went."""
     from playwright.sync_api import sync_playwright
 
     pages = sorted(p.relative_to(folder).as_posix() for p in folder.rglob("*.html") if not p.match("viewers/*"))
@@ -197,7 +198,7 @@ def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
                         else got["outside"].append(r.url))
                 for name in pages + viewers:
                     got = seen["pages"].setdefault(name, {"console": [], "failed": [], "outside": [], "images": [],
-                                                          "raw tables": []})
+                                                          "raw tables": [], "wide outputs": [], "widget text": []})
                     page.goto(base + name, wait_until="load")
                     if name in viewers:
                         canvas = page.locator("canvas").first
@@ -208,7 +209,10 @@ def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
                         if name.endswith("patches_walk.html"):
                             page.screenshot(path=str(screenshots / SCREENSHOTS["viewer"]))
                     else:
-                        got["raw tables"] = raw_table_lines(page.inner_text("body"))
+                        text = page.inner_text("body")
+                        got["raw tables"] = raw_table_lines(text)
+                        got["widget text"] = WIDGET_REPR.findall(text)
+                        got["wide outputs"] = page.eval_on_selector_all("div.cell_output", WIDE_OUTPUTS)
                         got["images"] = page.eval_on_selector_all(
                             "img", "imgs => imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src)")
                         if name == "index.html":
@@ -241,6 +245,12 @@ class _Links(HTMLParser):
             if tag in ("a", "img", "link", "script", "iframe") and attrs.get(key):
                 self.links.append(attrs[key])
 
+
+#: A widget's text repr, which a page shows when the widget itself cannot be drawn.
+WIDGET_REPR = re.compile(r"\b(?:VBox|HBox|Box|Dropdown|IntSlider|FloatSlider|Output|Button)\((?:children|description|value)=")
+#: The output boxes of a notebook page whose content is wider than the box (a printed line or a
+#: table running past its edge): their width, and the content's, in CSS pixels.
+WIDE_OUTPUTS = "boxes => boxes.filter(b => b.scrollWidth > b.clientWidth + 1).map(b => [b.clientWidth, b.scrollWidth])"
 
 #: A line a reader sees as Markdown table source: "| a | b |" or its rule "|---|---|".
 RAW_TABLE = re.compile(r"^\s*\|.*\|\s*$")

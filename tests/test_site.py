@@ -116,3 +116,37 @@ def test_binder_files_agree_with_the_environment_and_ci():
     env_pins = set(re.findall(r"^\s+- ([A-Za-z0-9_.-]+==[^\s#]+)", (ROOT / "environment.yml").read_text(), re.M))
     project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
     assert env_pins == set(project["dependencies"] + project["optional-dependencies"]["dev"])
+
+
+def test_a_notebook_page_offers_its_file_keeps_collapsed_cells_collapsed_and_pictures_its_widget():
+    nb = {"cells": [
+        {"cell_type": "markdown", "metadata": {}, "source": "# Title"},
+        {"cell_type": "code", "metadata": {"jupyter": {"source_hidden": True, "outputs_hidden": True}}, "outputs": [],
+         "source": "answer = 42"},
+        {"cell_type": "code", "metadata": {"jupyter": {"outputs_hidden": True}}, "outputs": [], "source": "x"},
+        {"cell_type": "code", "metadata": {"paper_lib": {"site_picture": "figures/shot.png"}}, "source": "w",
+         "outputs": [{"output_type": "execute_result", "data": {"text/plain": "VBox(children=(...))"}}]},
+    ]}
+    page = site.for_the_site(nb, "00_x.ipynb")
+    assert nb["cells"][1]["metadata"].get("tags") is None  # the committed notebook is left as it is
+    assert "00_x.ipynb" in page["cells"][1]["source"] and "{download}" in page["cells"][1]["source"]
+    assert page["cells"][2]["metadata"]["tags"] == ["hide-cell"]
+    assert page["cells"][3]["metadata"]["tags"] == ["hide-output"]
+    (out,) = page["cells"][4]["outputs"]
+    assert "../figures/shot.png" in out["data"]["text/markdown"] and "VBox" not in str(out)
+
+
+def test_a_wide_output_and_a_widget_shown_as_text_are_found(tmp_path):
+    why = browser.missing()
+    if why:
+        pytest.skip(why)
+    line = "x" * 400
+    (tmp_path / "wide.html").write_text(
+        f'<html><body style="width: 600px"><div class="cell_output" style="overflow: auto"><pre>{line}</pre></div>'
+        '<p>VBox(children=(Dropdown(description="trial"),))</p></body></html>')
+    (tmp_path / "fine.html").write_text(
+        f'<html><body style="width: 600px"><div class="cell_output"><pre style="white-space: pre-wrap; '
+        f'overflow-wrap: anywhere">{line}</pre></div></body></html>')
+    seen = browser.visit_site(tmp_path, tmp_path / "shots")["pages"]
+    assert seen["wide.html"]["wide outputs"] and seen["wide.html"]["widget text"]
+    assert seen["fine.html"]["wide outputs"] == [] and seen["fine.html"]["widget text"] == []

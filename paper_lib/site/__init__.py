@@ -10,12 +10,14 @@ vtk.js pages (:func:`paper_lib.present.render.export_scene`) that need no networ
 kernel.
 
 The pages' sources are in ``paper_lib/site/source/``; the build stages them with copies of
-the repository's files in a temporary folder and writes the site to a temporary folder
+the repository's files in a temporary folder (each notebook as its page shows it:
+:func:`for_the_site`) and writes the site to a temporary folder
 beside the target, which replaces the old site only when the build has succeeded.
 """
 
 from __future__ import annotations
 
+import json
 import shutil
 import tempfile
 from pathlib import Path
@@ -78,6 +80,36 @@ def bibtex(cff: dict) -> str:
     return "\n\n".join(entries)
 
 
+#: Where the staged site keeps the committed notebooks that each page offers for download.
+DOWNLOADS = "_download"
+#: MyST-NB's tag for each of JupyterLab's collapsed states (source, outputs).
+COLLAPSED = {(True, True): "hide-cell", (True, False): "hide-input", (False, True): "hide-output"}
+
+
+def for_the_site(notebook: dict, filename: str) -> dict:
+    """A notebook as its page shows it: a link to download its .ipynb after its first cell (the
+    title); each cell that
+    JupyterLab shows collapsed collapsed behind a toggle (:data:`COLLAPSED`); and the outputs of
+    a cell whose metadata names a ``paper_lib.site_picture`` (a widget, which needs a kernel)
+    replaced by that picture with a note, rather than the widget's text."""
+    nb = json.loads(json.dumps(notebook))
+    for cell in nb["cells"]:
+        meta = cell.setdefault("metadata", {})
+        hidden = meta.get("jupyter", {})
+        tag = COLLAPSED.get((bool(hidden.get("source_hidden")), bool(hidden.get("outputs_hidden"))))
+        if tag and tag not in meta.setdefault("tags", []):
+            meta["tags"].append(tag)
+        picture = meta.get("paper_lib", {}).get("site_picture")
+        if picture:
+            cell["outputs"] = [{"output_type": "display_data", "metadata": {}, "data": {"text/markdown": (
+                f"*These controls need a running kernel: open the notebook in JupyterLab "
+                f"(`.venv/bin/jupyter lab notebooks/`). As they look there:*\n\n![the widget in JupyterLab](../{picture})")}}]
+    nb["cells"].insert(1, {"cell_type": "markdown", "id": "paper-lib-download", "metadata": {}, "source": (
+        f"{{download}}`Download this notebook ({filename}) <{DOWNLOADS}/{filename}>`, as committed; "
+        f"`make figures` re-runs it.")})
+    return nb
+
+
 def _stage(stage: Path, viewers: bool):
     import yaml
 
@@ -91,6 +123,10 @@ def _stage(stage: Path, viewers: bool):
             shutil.copytree(src, stage / name, ignore=shutil.ignore_patterns(".*", "*.cfg"))
         else:
             shutil.copy2(src, stage / name)
+    (stage / "notebooks" / DOWNLOADS).mkdir()
+    for path in sorted((stage / "notebooks").glob("*.ipynb")):
+        shutil.copy2(path, stage / "notebooks" / DOWNLOADS / path.name)  # the download is the committed file
+        path.write_text(json.dumps(for_the_site(json.loads(path.read_text()), path.name), indent=1))
     try:
         cff = yaml.safe_load((ROOT / "CITATION.cff").read_text())
     except yaml.YAMLError as exc:

@@ -5,11 +5,13 @@ project = "paper_lib: Bowden (2000) replicated"
 author = "the paper_lib developers"
 copyright = "2026, the paper_lib developers; data: CMU Graphics Lab Motion Capture Database"
 extensions = ["myst_nb", "sphinx.ext.autodoc", "sphinx.ext.autosummary", "numpydoc", "sphinxarg.ext"]
-exclude_patterns = ["README.md", "_generated", "_extra", "notebooks/README.md"]
+exclude_patterns = ["README.md", "_generated", "_extra", "notebooks/README.md", "notebooks/_download"]
 html_extra_path = ["_extra"]
 html_theme = "furo"
 html_title = "Bowden (2000), replicated"
 html_static_path = ["_static"]
+# Notebook outputs stay inside their box: printed lines wrap, wide tables scroll in their block.
+html_css_files = ["paper_lib.css"]
 html_favicon = "_static/favicon.svg"  # or the browser asks the server for /favicon.ico
 html_show_sourcelink = False
 
