@@ -253,22 +253,30 @@ def fig08_trajectory(model, title=""):
 
 # --- Figure 9: transition matrices ----------------------------------------------------------
 
+#: Figure 9's ordered matrices label at most this many of their states (every n-th beyond it),
+#: so that the ids of k = 30 do not overlap.
+MAX_STATE_LABELS = 12
+
+
 @styled
 def fig09_transitions(models: dict):
     """Figure 9: transition matrices as grey-scale images (dark = probable), in the
-    k-means numbering as in the paper, and with states ordered along the cycle."""
-    fig, axes = plt.subplots(2, len(models), figsize=(3.6 * len(models), 7), squeeze=False)
+    k-means numbering as in the paper, and with states ordered along the cycle (the cycle's
+    states boxed in red, at most :data:`MAX_STATE_LABELS` of their ids labelled); one colour bar
+    of p_ij for all."""
+    fig, axes = plt.subplots(2, len(models), figsize=(3.6 * len(models) + 0.8, 7), squeeze=False,
+                             layout="constrained")
     for col, (label, m) in enumerate(models.items()):
         order = m.cycle_order()
         for row, (states, what) in enumerate(((None, "cluster ids"), (order, "ordered along the cycle"))):
             ax = plot_transitions(m.transitions_, axes[row, col], states, title=f"{label}\n{what}")
             if row == 1:
-                ticks = np.arange(len(order))
-                ax.set_xticks(ticks, order, fontsize=6)
-                ax.set_yticks(ticks, order, fontsize=6)
+                ticks = np.arange(0, len(order), -(-len(order) // MAX_STATE_LABELS))
+                ax.set_xticks(ticks, np.asarray(order)[ticks], fontsize=7, rotation=90)
+                ax.set_yticks(ticks, np.asarray(order)[ticks], fontsize=7)
                 n = len(set(m.cycle_))
                 ax.plot([-0.5, n - 0.5, n - 0.5, -0.5, -0.5], [-0.5, -0.5, n - 0.5, n - 0.5, -0.5], color="C3", lw=1)
-    fig.tight_layout()
+    fig.colorbar(axes[0, 0].images[0], ax=axes, shrink=0.5, label="p_ij: probability of C_j after C_i")
     return fig
 
 
