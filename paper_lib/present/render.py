@@ -173,9 +173,11 @@ def render_animation(path, sequences, body, fps: float, *, height=360, width_per
     return path
 
 
-def trajectory_scene(points, key_points=None, *, size=(900, 700), radius=None):
+def trajectory_scene(points, key_points=None, *, size=(900, 700), radius=None, axis_names=None):
     """A 3D trajectory (n, 3) as a tube coloured from dark (start) to light (end), with
-    optional key points as red spheres, in its bounding box: a pyvista plotter."""
+    optional key points as red spheres, in its bounding box: a pyvista plotter. ``axis_names``
+    (three strings) labels the box's axes with 3D text, which a vtk.js export keeps (its 2D
+    text and cube axes it drops)."""
     pv = _pyvista()
     points = np.asarray(points, dtype=float)
     extent = np.ptp(points, axis=0).max()
@@ -190,11 +192,32 @@ def trajectory_scene(points, key_points=None, *, size=(900, 700), radius=None):
         keys = pv.PolyData(np.asarray(key_points, dtype=float)).glyph(
             geom=pv.Sphere(radius=radius * 3), scale=False, orient=False)
         plotter.add_mesh(keys, color="#c0392b", smooth_shading=True)
-    box = pv.Box(bounds=np.ravel(np.c_[points.min(axis=0), points.max(axis=0)]))
+    low, high = points.min(axis=0), points.max(axis=0)
+    box = pv.Box(bounds=np.ravel(np.c_[low, high]))
     plotter.add_mesh(box.extract_all_edges(), color="#b0b0b0", line_width=1)
+    if axis_names is not None:
+        _label_axes(plotter, pv, low, high, axis_names, extent)
     centre = points.mean(axis=0)
-    plotter.camera_position = [tuple(centre + np.array([1.6, 1.1, 1.9]) * extent), tuple(centre), (0, 0, 1)]
+    plotter.camera_position = [tuple(centre + VIEW * extent), tuple(centre), (0, 0, 1)]
     return plotter
+
+
+#: Where trajectory_scene's camera looks from, relative to the data's centre (in extents).
+VIEW = np.array([1.6, 1.1, 1.9])
+
+
+def _label_axes(plotter, pv, low, high, names, extent):
+    """Each name as 3D text beyond the far end of its axis's edge of the box from ``low``,
+    upright and turned to face the camera's first position (:data:`VIEW`)."""
+    height = extent / 18
+    turn = 90.0 + float(np.degrees(np.arctan2(VIEW[1], VIEW[0])))  # the text's face from -y to the camera
+    for axis, name in enumerate(names):
+        at = low.copy()
+        at[axis] = high[axis] + height
+        text = pv.Text3D(name, depth=height / 20, height=height)
+        text.points -= text.points.mean(axis=0)
+        text = text.rotate_x(90.0, inplace=False).rotate_z(turn, inplace=False)
+        plotter.add_mesh(text.translate(at, inplace=False), color="#333333")
 
 
 def render_trajectory(points, key_points=None, **options) -> np.ndarray:
@@ -202,15 +225,16 @@ def render_trajectory(points, key_points=None, **options) -> np.ndarray:
     return _screenshot(trajectory_scene(points, key_points, **options))
 
 
-def patches_scene(model, dims=(0, 1, 2), *, size=(900, 700)):
+def patches_scene(model, dims=(0, 1, 2), *, size=(900, 700), axis_names=None):
     """A model's patches in three modes of the reduced space (Figure 7 in 3D): each patch the
     ellipsoid of +-``model.bound`` standard deviations of its own covariance projected onto
-    ``dims``, over the training trajectory as a thin line."""
+    ``dims``, over the training trajectory as a thin line; ``axis_names`` as in
+    :func:`trajectory_scene`."""
     pv = _pyvista()
     dims = list(dims)
     bound = model.bound
     path = np.asarray(model.reduced_, dtype=float)[:, dims]
-    plotter = trajectory_scene(path, size=size, radius=np.ptp(path, axis=0).max() / 400)
+    plotter = trajectory_scene(path, size=size, radius=np.ptp(path, axis=0).max() / 400, axis_names=axis_names)
     colours = _colours(len(model.patches_))
     for patch, colour in zip(model.patches_, colours):
         cov = (patch.modes.T * patch.eigenvalues) @ patch.modes

@@ -22,6 +22,7 @@ import shutil
 import tempfile
 from pathlib import Path
 
+from .. import paper
 from ..errors import PaperLibError
 from ..present import render
 
@@ -33,12 +34,16 @@ COPIED = ("README.md", "CONTRIBUTING.md", "CITATION.cff", "data/README.md", "doc
 VIEWER_POSE_SECONDS = 0.1
 
 
+#: The reduced space's axes as the viewers label them.
+MODES = ("mode 1", "mode 2", "mode 3")
+
+
 def _trajectory(model):
-    return render.trajectory_scene(model.reduced_[:, :3], model.key_frames()[:, :3])
+    return render.trajectory_scene(model.reduced_[:, :3], model.key_frames()[:, :3], axis_names=MODES)
 
 
 def _patches(model):
-    return render.patches_scene(model)
+    return render.patches_scene(model, axis_names=MODES)
 
 
 def _cycle(model):
@@ -46,14 +51,25 @@ def _cycle(model):
     return render.strip_scene(model.poses(model.synthesize())[::every], model.body_)
 
 
-#: The 3D viewers: file name -> (what it shows, its scene from the walk's model); ``viewers.md``
-#: embeds them.
+PAPER_K = paper.CLUSTERS["walk"]
+#: What each kind of viewer shows, for its legend.
+LEGENDS = {
+    "trajectory": "the training frames as a tube from dark (first frame) to light (last), the cycle's key frames as "
+                  "red spheres, in the box of the data's range",
+    "patches": "each cluster's patch as an ellipsoid of +-3 standard deviations of its own covariance (one colour "
+               "per cluster), over the training frames as a thin line",
+    "cycle": "the synthesised poses side by side, left limbs blue, right limbs orange",
+}
+#: The 3D viewers: file name -> (what it shows, the kind of legend, the k (None: the natural
+#: k), its scene from the walk's model); ``viewers.md`` embeds them.
 VIEWERS = {
-    "trajectory_walk.html": ("the walk's trajectory through modes 1-3 with the cycle's key frames (Figure 8)",
-                             _trajectory),
-    "patches_walk.html": ("the walk's patches as ellipsoids of +-3 standard deviations in modes 1-3 (Figure 7)",
-                          _patches),
-    "cycle_walk.html": ("one pass of the walk's cycle played back, a pose every 0.1 s", _cycle),
+    "trajectory_walk.html": ("the walk's trajectory through modes 1-3 with the cycle's key frames at the natural k "
+                             "(Figure 8)", "trajectory", None, _trajectory),
+    f"trajectory_walk_k{PAPER_K}.html": (f"the same at the paper's k = {PAPER_K}", "trajectory", PAPER_K, _trajectory),
+    "patches_walk.html": ("the walk's patches in modes 1-3 at the natural k (Figure 7)", "patches", None, _patches),
+    f"patches_walk_k{PAPER_K}.html": (f"the walk's patches at the paper's k = {PAPER_K}", "patches", PAPER_K, _patches),
+    "cycle_walk.html": ("one pass of the walk's cycle at the natural k played back, a pose every 0.1 s", "cycle", None,
+                        _cycle),
 }
 
 
@@ -62,9 +78,9 @@ def write_viewers(folder: Path) -> list[Path]:
     :data:`VIEWERS` into ``folder``."""
     from ..analysis import study
 
-    model = study.model("walk")
     folder.mkdir(parents=True, exist_ok=True)
-    return [render.export_scene(scene(model), folder / name) for name, (_, scene) in VIEWERS.items()]
+    return [render.export_scene(scene(study.model("walk", n_clusters=k)), folder / name)
+            for name, (_, _, k, scene) in VIEWERS.items()]
 
 
 def bibtex(cff: dict) -> str:
@@ -141,8 +157,9 @@ def _stage(stage: Path, viewers: bool):
         write_viewers(stage / "_extra" / "viewers")
         (stage / "_generated" / "viewers.html").write_text("\n".join(
             f'<figure class="paper-lib-viewer"><iframe src="viewers/{name}" title="{what}" width="100%" height="520" '
-            f'style="border: 1px solid #ccc"></iframe><figcaption>{what.capitalize()} '
-            f'(<a href="viewers/{name}">open on its own</a>)</figcaption></figure>' for name, (what, _) in VIEWERS.items()))
+            f'style="border: 1px solid #ccc"></iframe><figcaption>{what[0].upper() + what[1:]}: {LEGENDS[kind]} '
+            f'(<a href="viewers/{name}">open on its own</a>)</figcaption></figure>'
+            for name, (what, kind, _, _) in VIEWERS.items()))
 
 
 def build(out: Path = DEFAULT_OUT, *, viewers: bool = True, quiet: bool = True) -> Path:
