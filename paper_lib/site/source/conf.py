@@ -12,6 +12,8 @@ html_title = "Bowden (2000), replicated"
 html_static_path = ["_static"]
 # Notebook outputs stay inside their box: printed lines wrap, wide tables scroll in their block.
 html_css_files = ["paper_lib.css"]
+# A link to a figure opens it rather than downloading it.
+html_js_files = ["paper_lib.js"]
 html_favicon = "_static/favicon.svg"  # or the browser asks the server for /favicon.ico
 html_show_sourcelink = False
 
