@@ -126,13 +126,24 @@ def fig04_spectrum(models: dict, n_show=15):
     return fig
 
 
+#: Figure 5's shapes along a mode, in units of the mode's sqrt(lambda).
+MODE_STEPS = (-3, -1.5, 0, 1.5, 3)
+
+
+def along_mode(eigenvalues, j: int, steps=MODE_STEPS) -> np.ndarray:
+    """The coefficients b (len(steps), t) of the shapes along mode ``j`` of a PDM with these
+    ``eigenvalues``: each step x sqrt(lambda_j) on mode j, every other mode at 0 (the mean)."""
+    B = np.zeros((len(steps), len(eigenvalues)))
+    B[:, j] = np.asarray(steps, dtype=float) * np.sqrt(eigenvalues[j])
+    return B
+
+
 @styled
-def fig05_modes(model, n_modes=3, steps=(-3, -1.5, 0, 1.5, 3), title=""):
+def fig05_modes(model, n_modes=3, steps=MODE_STEPS, title=""):
     """Figure 5 (lost): the main linear modes, each from -3 to +3 sqrt(lambda_j)."""
     rows = []
     for j in range(min(n_modes, model.n_modes_)):
-        B = np.zeros((len(steps), model.n_modes_))
-        B[:, j] = np.array(steps) * np.sqrt(model.spectrum_[j])
+        B = along_mode(model.spectrum_[:model.n_modes_], j, steps)
         image = render_strip(model.poses(B), model.body_)
         share = model.spectrum_[j] / model.spectrum_.sum()
         rows.append((f"{title} mode {j + 1} ({share:.0%} of the variance)", image,
@@ -197,14 +208,29 @@ def fig06_cost_curves(models: dict, paper_k: dict):
 # --- Figure 7 and Figure 1: the CSSPDM ----------------------------------------------------
 
 def plot_patches(model, ax=None):
-    """The reduced data (modes 1, 2) as grey dots and each patch's +-bound sqrt(lambda) box (the
-    model's bound) as a rectangle along its first two local modes (Figure 7, the explorer)."""
+    """A fitted model's patches over its reduced data (:func:`draw_patches`; Figure 7, the explorer)."""
+    return draw_patches(model.reduced_, model.patches_, ax)
+
+
+def draw_patches(B, patches, ax=None):
+    """The reduced data B (modes 1, 2) as grey dots and each patch's +-bound sqrt(lambda) box as
+    a rectangle along its first two local modes."""
     ax = _axes(ax)
-    B = model.reduced_
     ax.plot(B[:, 0], B[:, 1], ".", ms=2, color="0.55")
-    for k, patch in enumerate(model.patches_):
+    for k, patch in enumerate(patches):
         if len(patch.bounds):
             ax.add_patch(Polygon(patch.corners(), closed=True, fill=False, lw=0.9, color=f"C{k % 10}"))
+    return ax
+
+
+def draw_cycle(B, keys, ax=None):
+    """The reduced data B (modes 1, 2) as a grey line and a cycle's key frames ``keys`` (in
+    cycle order) joined in turn and back to the first, in red (step 7 of the method)."""
+    ax = _axes(ax)
+    ax.plot(B[:, 0], B[:, 1], "-", lw=0.6, color="0.6")
+    loop = np.vstack([keys, keys[:1]])
+    ax.plot(loop[:, 0], loop[:, 1], "o-", color="#c0392b", lw=1.5, ms=5)
+    ax.set(xlabel="b1", ylabel="b2")
     return ax
 
 
