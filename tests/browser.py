@@ -216,6 +216,7 @@ def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
                         got["images"] = page.eval_on_selector_all(
                             "img", "imgs => imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src)")
                         if name == "index.html":
+                            got["late figure"] = late_figure(page)
                             page.screenshot(path=str(screenshots / SCREENSHOTS["landing"]))
             finally:
                 browser.close()
@@ -251,6 +252,31 @@ WIDGET_REPR = re.compile(r"\b(?:VBox|HBox|Box|Dropdown|IntSlider|FloatSlider|Out
 #: The output boxes of a notebook page whose content is wider than the box (a printed line or a
 #: table running past its edge): their width, and the content's, in CSS pixels.
 WIDE_OUTPUTS = "boxes => boxes.filter(b => b.scrollWidth > b.clientWidth + 1).map(b => [b.clientWidth, b.scrollWidth])"
+
+#: The landing page's first figure: within this many CSS pixels of the top at the test's width,
+#: with fewer than this many words before it.
+FIGURE_TOP, WORDS_BEFORE_FIGURE = 1500, 300
+_FIRST_FIGURE = """() => {
+  const main = document.querySelector("article") || document.body;
+  const img = main.querySelector("img");
+  if (!img) return null;
+  const before = document.createRange();
+  before.setStart(main, 0);
+  before.setEndBefore(img);
+  const words = before.toString().split(/\\s+/).filter(w => w).length;
+  return [Math.round(img.getBoundingClientRect().top + window.scrollY), words];
+}"""
+
+
+def late_figure(page) -> list:
+    """[(top, words before it)] when a page's first figure is lower than :data:`FIGURE_TOP` or
+    has :data:`WORDS_BEFORE_FIGURE` words or more before it (or [("no figure", 0)]); else []."""
+    found = page.evaluate(_FIRST_FIGURE)
+    if found is None:
+        return [("no figure", 0)]
+    top, words = found
+    return [] if top <= FIGURE_TOP and words < WORDS_BEFORE_FIGURE else [(top, words)]
+
 
 #: A line a reader sees as Markdown table source: "| a | b |" or its rule "|---|---|".
 RAW_TABLE = re.compile(r"^\s*\|.*\|\s*$")

@@ -150,3 +150,17 @@ def test_a_wide_output_and_a_widget_shown_as_text_are_found(tmp_path):
     seen = browser.visit_site(tmp_path, tmp_path / "shots")["pages"]
     assert seen["wide.html"]["wide outputs"] and seen["wide.html"]["widget text"]
     assert seen["fine.html"]["wide outputs"] == [] and seen["fine.html"]["widget text"] == []
+
+
+def test_a_landing_page_whose_figure_comes_late_is_found(tmp_path):
+    why = browser.missing()
+    if why:
+        pytest.skip(why)
+    words = " ".join(["word"] * 400)
+    late, early = tmp_path / "late", tmp_path / "early"
+    for folder, text in ((late, words), (early, "a short line")):
+        folder.mkdir()
+        (folder / "index.html").write_text(f'<html><body><article><p>{text}</p><img src="data:image/gif;base64,'
+                                           'R0lGODlhAQABAAAAACw=" width="10" height="10"></article></body></html>')
+    assert browser.visit_site(late, tmp_path / "s1")["pages"]["index.html"]["late figure"] == [(pytest.approx(0, abs=2000), 400)]
+    assert browser.visit_site(early, tmp_path / "s2")["pages"]["index.html"]["late figure"] == []
