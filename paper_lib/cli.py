@@ -49,7 +49,7 @@ def _claims(args):
     seeds = range(args.seed, args.seed + args.seeds)
     if not args.json:
         print(f"judging claims 1-7 by protocol {args.protocol} on {len(seeds)} k-means seed(s)...", flush=True)
-    with _progress_bar("fits judged") as progress:
+    with _progress_bar("judging", "fit") as progress:
         result = claims.report(args.motions, motions, kind, seeds, args.protocol, args.robustness, progress,
                                **_params(args))
     if args.json:
@@ -68,12 +68,12 @@ def _claims(args):
 
 
 @contextmanager
-def _progress_bar(unit: str):
-    """A progress bar on stderr (where stderr is a terminal: tqdm's own rule), as a callable
-    taking (done, total); stdout stays the command's output."""
+def _progress_bar(what: str, unit: str):
+    """A progress bar of ``what`` on stderr (where stderr is a terminal: tqdm's own rule), as a
+    callable taking (done, total); stdout stays the command's output."""
     from tqdm import tqdm
 
-    with tqdm(total=None, unit="", desc=unit, file=sys.stderr, disable=None, leave=False) as bar:
+    with tqdm(total=None, unit=unit, desc=what, file=sys.stderr, disable=None, leave=False) as bar:
         def update(done, total):
             bar.total = total
             bar.n = done
