@@ -36,11 +36,11 @@ a step is refused. The safeguard keeps the iteration monotone: when ``J(c')`` is
 scikit-fuzzy's ``cmeans`` an independent check of the step. Started from the same k-means
 centres, SQUAREM reaches the plain iteration's fixed point (the same labels) on 833 of the 864
 fits of every registered trial at k = 2 .. 3 x the paper's k, for an eighth of the evaluations
-(240,553 against 1,962,716); on 19 it reaches another fixed point with a lower objective and on
-12 one with a higher objective (at most 0.23% higher), mostly at k >= 45: a fixed point of a
-non-convex objective is not unique, and an extrapolated step can cross into a neighbouring
-basin, down or up (``python -m paper_lib.repro.fuzzy_reference`` prints every one; without the
-step cap it was 808, 34 and 22). The plain iteration itself reaches the safety net on two fits
+(240,553 against 1,962,716); on 19 it reaches another fixed point with an objective no higher
+(within 1e-9) and on 12 one with a higher objective (at most 0.23% higher), mostly at k >= 45:
+a fixed point of a non-convex objective is not unique, and an extrapolated step can cross into
+a neighbouring basin, down or up (``python -m paper_lib.repro.fuzzy_reference`` prints every
+one; without the step cap it was 808, 34 and 22). The plain iteration itself reaches the safety net on two fits
 (02_03 at k = 34 and 35, where SQUAREM converges in 2,905 and 2,030 evaluations); no SQUAREM fit
 does.
 
