@@ -284,12 +284,11 @@ def _fuzzy_floor() -> str:
     sweep (k = 2..90), at the step's cost per pair in a loop of plain steps."""
     from .data import load_trial
     from .method.fuzzy_kmeans import fuzzy_kmeans
-    from .method.kmeans import kmeans
     from .method.space import ShapeSpace
 
     space = ShapeSpace().fit(load_trial("16_32"))
-    B, curve = space.reduced_, space.cost_curve_.centres
-    starts = [curve[k - 1] if k <= len(curve) else kmeans(B, k).centres for k in range(2, 91)]
+    B = space.reduced_
+    starts = [space.start(k) for k in range(2, 91)]
     fits = [fuzzy_kmeans(B, c) for c in starts]
     pairs = sum(f.evaluations * len(B) * len(c) for f, c in zip(fits, starts))
     sweep = _time(lambda: [fuzzy_kmeans(B, c) for c in starts], 3)

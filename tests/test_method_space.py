@@ -63,3 +63,14 @@ def test_bad_requests_are_named(space):
         space.at(space.n_frames_ + 1)
     with pytest.raises(ParameterError, match="order must be 1 or 2"):
         space.at(5, order=3)
+
+
+def test_the_fuzzy_k_means_starts_from_the_cost_curves_fit_or_one_of_its_own_above_it(space):
+    from paper_lib.method.kmeans import kmeans
+
+    top = len(space.cost_curve_.centres)
+    np.testing.assert_array_equal(space.start(3), space.cost_curve_.centres[2])
+    above = kmeans(space.reduced_, top + 1, space.n_init, space.random_state).centres
+    np.testing.assert_array_equal(space.start(top + 1), above)
+    np.testing.assert_array_equal(space.at(3).fuzzy_centres_, pl.method.csspdm.CSSPDM(3).fit(
+        space.reduced_, space.start(3)).centres_)

@@ -203,13 +203,11 @@ class ModelAtK:
 
 
 def model_at(space, k: int, *, order: int, fuzziness: float, patch_variance_kept: float) -> ModelAtK:
-    """Steps 5-7 at ``k`` on a fitted shape space: fuzzy k-means started from the cost curve's
-    k-means fit at k (the same fit; one of its own when the curve stops below k), one patch per
-    cluster, the chain of ``order`` over the clusters, its cycle and the cycle's period."""
-    centres = space.cost_curve_.centres
-    start = centres[k - 1] if k <= len(centres) else None
+    """Steps 5-7 at ``k`` on a fitted shape space: fuzzy k-means started from the space's
+    k-means centres at k (:meth:`~paper_lib.method.space.ShapeSpace.start`), one patch per cluster, the chain of
+    ``order`` over the clusters, its cycle and the cycle's period."""
     csspdm = CSSPDM(k, fuzziness, space.bound, patch_variance_kept, n_init=space.n_init,
-                    random_state=space.random_state).fit(space.reduced_, start)
+                    random_state=space.random_state).fit(space.reduced_, space.start(k))
     chain = chain_of_order(order, k).fit(space.training_.split(csspdm.labels_))
     cycle = chain.dominant_cycle()
     return ModelAtK(space, k, order, fuzziness, patch_variance_kept, csspdm, chain, cycle, chain.cycle_period(cycle))

@@ -24,6 +24,7 @@ from ..errors import ParameterError
 from ._threads import one_thread
 from .at_k import ModelAtK, check_at, model_at
 from .clustering import cost_curve
+from .kmeans import kmeans
 from .pdm import LinearPDM
 from .periods import data_period, gait_onset, min_period_frames
 from .playback import bone_length_error
@@ -244,6 +245,17 @@ class ShapeSpace:
             except ParameterError:
                 out.append(None)
         return out
+
+    def start(self, k: int) -> np.ndarray:
+        """The centres (k, t) the fuzzy k-means at ``k`` starts from: the cost curve's k-means
+        fit at k, or above the curve's k_max a k-means fit of its own, with the curve's restarts
+        and seed."""
+        self._require_fit("start")
+        centres = self.cost_curve_.centres
+        if k <= len(centres):
+            return centres[k - 1]
+        with one_thread():
+            return kmeans(self.reduced_, k, self.n_init, self.random_state).centres
 
     def gait_onset(self, sequence: int = 0) -> int:
         """First frame of steady gait in a training sequence (see :func:`~paper_lib.method.periods.gait_onset`)."""

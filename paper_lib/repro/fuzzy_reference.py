@@ -1,8 +1,8 @@
 """The accelerated fuzzy k-means against its reference, the plain iteration run to convergence.
 
 For every registered trial (default shape space, seed 0) and every k from 2 to three times the
-paper's k for its kind of motion (as the frames allow: at most half of them), both iterations
-start from the same k-means centres (the cost curve's, or k-means' own above its k_max) and stop
+paper's k for its kind of motion (as the frames allow: at most half of them; the claims' sweep),
+both iterations start from the same k-means centres (:meth:`~paper_lib.method.space.ShapeSpace.start`) and stop
 by the same rule (:mod:`paper_lib.method.fuzzy_kmeans`). A fit *agrees* when its labels are the
 reference's; otherwise it found another fixed point, *no higher* or *higher* in the objective J.
 
@@ -24,8 +24,8 @@ import numpy as np
 from .. import paper
 from .._ties import first_max
 from ..data.trials import get_trial, load_trial, registry
+from ..analysis.claims.measures import sweep_end
 from ..method.fuzzy_kmeans import fuzzy_kmeans
-from ..method.kmeans import kmeans
 from ..method.space import ShapeSpace
 
 
@@ -53,18 +53,19 @@ class Comparison:
         return "lower" if self.objective <= self.objective_plain * (1 + 1e-9) else "higher"
 
 
-def k_range(trial_id: str, n_frames: int) -> range:
-    """k = 2 .. 3 x the paper's k for the trial's kind, at most half the frames."""
-    return range(2, min(3 * paper.CLUSTERS[get_trial(trial_id).kind], n_frames // 2) + 1)
+def k_range(trial_id: str, space: ShapeSpace) -> range:
+    """k = 2 up to where the claims' sweep ends above the paper's k for the trial's kind (3 x it,
+    as the frames allow: :func:`~paper_lib.analysis.claims.measures.sweep_end`)."""
+    return range(2, sweep_end(space, paper.CLUSTERS[get_trial(trial_id).kind]) + 1)
 
 
 def compare(trial_id: str, ks=None, space: ShapeSpace | None = None) -> list[Comparison]:
     """The comparison at each k of ``ks`` (None: :func:`k_range`) on the trial's default space."""
     space = space or ShapeSpace().fit(load_trial(trial_id))
-    B, curve = space.reduced_, space.cost_curve_.centres
+    B = space.reduced_
     rows = []
-    for k in ks or k_range(trial_id, len(B)):
-        start = curve[k - 1] if k <= len(curve) else kmeans(B, k, space.n_init, space.random_state).centres
+    for k in ks or k_range(trial_id, space):
+        start = space.start(k)
         fast, plain = fuzzy_kmeans(B, start), fuzzy_kmeans(B, start, accelerate=False)
         differ = int((first_max(fast.memberships, axis=1) != first_max(plain.memberships, axis=1)).sum())
         rows.append(Comparison(trial_id, k, len(B), fast.evaluations, plain.evaluations, fast.objective,
