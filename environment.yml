@@ -21,6 +21,7 @@ dependencies:
       - vtk==9.7.2
       - pooch==1.9.0
       - tqdm==4.70.1
+      - kneed==0.9.0
       - imageio==2.38.2
       - imageio-ffmpeg==0.8.1
       - jupyterlab==4.6.7

@@ -8,7 +8,7 @@ def test_every_protocol_rule_names_a_headline_k_and_v2_amends_v1_in_the_open():
     assert [r.claim for r in claims.PROTOCOL_V1] == ["1a", "1b", "2a", "2b", "3", "4", "5a", "5b", "6", "7"]
     assert [r.claim for r in claims.PROTOCOL_V2] == ["1a", "1b", "2a", "2b", "3a", "3b", "4", "5a", "5b", "6a", "6b",
                                                       "7a", "7b"]
-    assert claims.PROTOCOL is claims.PROTOCOL_V3
+    assert claims.VERSIONS[claims.CURRENT] is claims.WRITTEN[claims.CURRENT]
     for a in claims.AMENDMENTS + claims.AMENDMENTS_V3:  # each says what, from which sentence of the paper, and why
         assert a.claims and a.was and a.now and a.sentence.startswith('"') and a.why
 

@@ -24,7 +24,8 @@ from .. import paper
 from ..data import load_trial, registry
 from . import claims, study
 from .claims.core import ACROSS_CONCLUSION, conclusion, over_seeds
-from .claims.protocol import (amendments, DEFORMITY_VARIANCE, PATCH_VARIANCE_CALIBRATION, ROBUSTNESS, RUN_MODELS,
+from .claims.v4 import DEPENDS_ON_MEASURE, FRAGILE_CONCLUSION, RUN_STRIDES_LABEL
+from .claims.protocol import (amendments, CONCLUDING, NOT_TESTABLE_HERE, DEFORMITY_VARIANCE, PATCH_VARIANCE_CALIBRATION, ROBUSTNESS, RUN_MODELS,
                               RUN_STRIDES, THRESHOLD_FACTORS)
 
 #: The k names of the matrix, in order (runs are also judged at Figure 10's k).
@@ -88,6 +89,20 @@ class Conclusion:
     #: test as :func:`~paper_lib.analysis.claims.nearest_margin` gives it), or None when no test
     #: with a relative margin was applied
     edge: tuple[str, dict] | None = None
+    #: (v4 on) the conclusion at the stated thresholds by the first measure, before "depends on
+    #: the measure" or "fragile" replaced it; the conclusion by each measure, {measure: conclusion};
+    #: the protocol's words for its labels ({label: reads}); the scope it states; the figure it
+    #: reports, {model: value} on the first seed
+    stated: str = ""
+    by_measure: dict = field(default_factory=dict)
+    words: dict = field(default_factory=dict)
+    scope: str = ""
+    reported: dict = field(default_factory=dict)
+
+    @property
+    def reads(self) -> str:
+        """The label as the protocol words it for this claim (5b: "not observed")."""
+        return self.words.get(self.label, self.label)
 
 
 @dataclass(frozen=True)
@@ -112,10 +127,10 @@ class Matrix:
     def verdict(self, name: str, claim: str, k_name: str, version: str = claims.CURRENT) -> str:
         return self.stable[version][name][claim][k_name][0]
 
-    def headline_sets(self, version: str = claims.CURRENT) -> tuple[str, ...]:
+    def headline_sets(self, version: str = claims.CURRENT, run_strides: float = RUN_STRIDES) -> tuple[str, ...]:
         """The sets a version is tallied on: v1 every single take; v2 the walks and the run
-        models; later versions also every single-take run that holds at least
-        :data:`~paper_lib.analysis.claims.protocol.RUN_STRIDES` of its periods and belongs to no
+        models; later versions also every single-take run that holds at least ``run_strides``
+        (:data:`~paper_lib.analysis.claims.protocol.RUN_STRIDES`) of its periods and belongs to no
         run model."""
         single = tuple(s for s in self.sets if len(self.members[s]) == 1)
         if version == "v1":
@@ -125,15 +140,16 @@ class Matrix:
         if version != "v2":
             pooled = {t for s in models for t in self.members[s]}
             runs = tuple(s for s in single if self.kinds[s] == "run" and s not in pooled
-                         and (self.judged[s][0].strides or 0) >= RUN_STRIDES)
+                         and (self.judged[s][0].strides or 0) >= run_strides)
         return tuple(s for s in single if self.kinds[s] == "walk") + runs + models
 
     def single_takes(self, kind: str) -> tuple[str, ...]:
         return tuple(s for s in self.sets if len(self.members[s]) == 1 and self.kinds[s] == kind)
 
-    def _cross(self, claim: str, version: str, k_name: str, judged: dict, **thresholds) -> list:
-        """A claim judged across models, one Claim per seed of ``judged`` ({set: judgements})."""
-        sets = self.headline_sets(version)
+    def _cross(self, claim: str, version: str, k_name: str, judged: dict, sets=None, **thresholds) -> list:
+        """A claim judged across models, one Claim per seed of ``judged`` ({set: judgements}), on
+        the version's sets (or ``sets``)."""
+        sets = sets or self.headline_sets(version)
         walks = [s for s in sets if self.kinds[s] == "walk"]
         runs = [s for s in sets if self.kinds[s] == "run"]
         entry = claims.verdict_of(claim, version)
@@ -197,11 +213,11 @@ class Matrix:
                                     and self.fragile(s, claim, k_name, version))
         return counts
 
-    def _seed_verdicts(self, version: str, verdict_of) -> tuple[tuple[str, ...], ...]:
-        """Per seed, the verdicts of a per-model claim on the models ``version`` tallies;
-        ``verdict_of(set, seed index)`` gives a cell's verdict on one seed, or None when that
-        seed was not judged (then nothing)."""
-        sets = self.headline_sets(version)
+    def _seed_verdicts(self, version: str, verdict_of, sets=None) -> tuple[tuple[str, ...], ...]:
+        """Per seed, the verdicts of a per-model claim on the models ``version`` tallies (or
+        ``sets``); ``verdict_of(set, seed index)`` gives a cell's verdict on one seed, or None when
+        that seed was not judged (then nothing)."""
+        sets = sets or self.headline_sets(version)
         out = []
         for i in range(len(self.seeds)):
             verdicts = tuple(verdict_of(s, i) for s in sets)
@@ -210,32 +226,59 @@ class Matrix:
             out.append(verdicts)
         return tuple(out)
 
-    def _seed_conclusions(self, version: str, verdict_of) -> tuple[str, ...]:
+    def _seed_conclusions(self, version: str, verdict_of, sets=None) -> tuple[str, ...]:
         """One conclusion per seed of a per-model claim (:meth:`_seed_verdicts`)."""
-        return tuple(conclusion(v) for v in self._seed_verdicts(version, verdict_of))
+        return tuple(conclusion(v) for v in self._seed_verdicts(version, verdict_of, sets))
+
+    def measures(self, claim: str, version: str, k_name: str) -> tuple[str, ...]:
+        """The names of a claim's measures (v4 on; the first the verdict's), or () for one."""
+        if claim in claims.across_models(version):
+            got = self._cross(claim, version, k_name, self.judged)
+            return next((tuple(n for n, _ in c.by_measure) for c in got if c.by_measure), ())
+        for s in self.headline_sets(version):
+            for jd in self.judged[s]:
+                c = jd.claims[version][claim][k_name]
+                if c.by_measure:
+                    return tuple(n for n, _ in c.by_measure)
+        return ()
 
     def conclusions(self, version: str = claims.CURRENT) -> tuple[Conclusion, ...]:
-        """Every claim's conclusion at its headline k, in the protocol's order, with its
-        robustness where the version checks it (a perturbation that changes the majority
-        conclusion makes it fragile)."""
+        """Every claim's conclusion at its headline k, in the protocol's order, by the version's
+        rule (:data:`~paper_lib.analysis.claims.protocol.CONCLUDING`): over the seeds, over the
+        measures where a claim has more than one, with its robustness where the version checks it
+        (a perturbation that changes the conclusion makes it fragile)."""
+        rule = CONCLUDING.get(version)
+        fewest = rule.seeds if rule else None
         rows = []
         cross = self.cross_set(version)
         cross_perturbed = self.cross_perturbed(version) if version in self.perturbed else {}
+        strides = {f"{RUN_STRIDES_LABEL} x{f:g}": RUN_STRIDES * f for f in (rule.run_strides if rule else ())}
         for r in claims.WRITTEN[version]:
             name = r.headline
+            measures = self.measures(r.claim, version, name)
             if r.claim in cross:
-                per_seed = tuple(ACROSS_CONCLUSION.get(v, claims.UNSTABLE) for v in cross[r.claim][name][1])
+                def across_seed(sets=None, measure=None):
+                    return tuple(ACROSS_CONCLUSION[c.verdict if measure is None else dict(c.by_measure).get(
+                        measure, claims.NOT_TESTABLE)] for c in self._cross(r.claim, version, name, self.judged, sets))
+
+                per_seed = across_seed()
                 counts = {v: int(cross[r.claim][name][0] == v) for v in claims.VERDICTS}
                 holds = ()
                 edges = [(ACROSS_SETS, claims.nearest_margin(self._cross(r.claim, version, name, self.judged),
                                                              list(self.seeds)))]
                 others = {label: tuple(ACROSS_CONCLUSION[v] for v in vs)
                           for label, vs in cross_perturbed.get(r.claim, {}).get(name, {}).items()}
+                if version in self.perturbed:
+                    others |= {label: across_seed(self.headline_sets(version, x)) for label, x in strides.items()}
+                by_measure = {n: over_seeds(across_seed(measure=n), fewest)[0] for n in measures}
+                reported = {}
             else:
-                def cell(s, i, label=None):
+                def cell(s, i, label=None, measure=None):
                     jd = self.judged[s][i]
-                    return jd.claims[version][r.claim][name].verdict if label is None else \
-                        jd.perturbed[r.claim][name][label]
+                    if label is not None:
+                        return jd.perturbed[r.claim][name][label]
+                    c = jd.claims[version][r.claim][name]
+                    return c.verdict if measure is None else dict(c.by_measure).get(measure, claims.NOT_TESTABLE)
 
                 each = self._seed_verdicts(version, cell)
                 per_seed = tuple(conclusion(v) for v in each)
@@ -254,12 +297,26 @@ class Matrix:
                         if refits:
                             others[label] = self._seed_conclusions(
                                 version, lambda s, j, i=i: refits[s][i][j].claims[version][r.claim][name].verdict)
-            label, agreeing = over_seeds(per_seed)
-            changed = tuple(p for p, each in others.items() if each and over_seeds(each)[0] != label)
+                    others |= {label: self._seed_conclusions(version, cell, self.headline_sets(version, x))
+                               for label, x in strides.items()}
+                by_measure = {n: over_seeds(self._seed_conclusions(
+                    version, lambda s, i, n=n: cell(s, i, measure=n)), fewest)[0] for n in measures}
+                reported = {} if not r.reports else {
+                    s: self.judged[s][0].claim(r.claim, name, version).figures.get(r.reports)
+                    for s in self.headline_sets(version)}
+            label, agreeing = over_seeds(per_seed, fewest)
+            changed = tuple(p for p, each in others.items() if each and over_seeds(each, fewest)[0] != label)
             edges = [(s, e) for s, e in edges if e is not None and e["relative margin"] is not None]
             edge = min(edges, key=lambda x: abs(x[1]["relative margin"]), default=None)
+            stated = label
+            tested = {c for c in by_measure.values() if c != NOT_TESTABLE_HERE}
+            if len(tested) > 1:
+                label = DEPENDS_ON_MEASURE
+            elif rule and rule.fragile_at is not None and len(changed) >= rule.fragile_at:
+                label = FRAGILE_CONCLUSION
             rows.append(Conclusion(r.claim, r.paper, name, label, agreeing, per_seed, holds, counts,
-                                   None if version not in self.perturbed else not changed, changed, edge))
+                                   None if version not in self.perturbed else not changed, changed, edge, stated,
+                                   by_measure, dict(r.words), r.scope, reported))
         return tuple(rows)
 
     def moves(self, earlier: str, later: str) -> list[Move]:

@@ -25,7 +25,7 @@ from .markov import Chain, chain_of_order
 FROM_SPACE = ("motions_", "source_motions_", "frame_time_", "velocity_", "training_", "pdm_", "reduced_",
               "cost_curve_", "natural_k_", "data_period_", "data_period_frames_", "n_modes_", "variance_explained_",
               "spectrum_", "n_frames_", "sequence_lengths_", "size_scale_", "template_", "body_", "training_poses",
-              "reduced_sequences", "sequence_periods", "gait_onset", "poses", "bone_length_error", "alignment", "variance_kept", "size",
+              "reduced_sequences", "sequence_periods", "gait_onset", "poses", "bone_length_error", "relative_bone_lengths", "alignment", "variance_kept", "size",
               "k_max", "rule", "tol", "bound", "n_init", "random_state", "fps")
 
 

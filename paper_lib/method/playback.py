@@ -51,14 +51,27 @@ def roughness(B, frame_time: float) -> float:
     return float(np.mean(np.sum(acc ** 2, axis=1)))
 
 
+def _bones(poses, parents, lengths) -> tuple[np.ndarray, np.ndarray]:
+    """(each bone's length in each pose (n, J, 3), the skeleton's), bones of zero length in the
+    skeleton left out."""
+    poses = np.asarray(poses, dtype=float)
+    parents, lengths = np.asarray(parents), np.asarray(lengths, dtype=float)
+    child = np.flatnonzero((parents >= 0) & (lengths > 0))
+    return np.linalg.norm(poses[:, child] - poses[:, parents[child]], axis=2), lengths[child]
+
+
+def relative_bone_lengths(poses, parents, lengths) -> np.ndarray:
+    """Each bone's length in each pose (n, J, 3) over the skeleton's (n, bones): 1 where a
+    bone keeps its length, below 1 where it is shortened."""
+    got, skeleton = _bones(poses, parents, lengths)
+    return got / skeleton
+
+
 def bone_length_error(poses, parents, lengths) -> np.ndarray:
     """Mean relative bone-length error of each pose (n, J, 3) against the skeleton's lengths.
     Bones of zero length in the skeleton are left out."""
-    poses = np.asarray(poses, dtype=float)
-    parents = np.asarray(parents)
-    child = np.flatnonzero((parents >= 0) & (np.asarray(lengths) > 0))
-    got = np.linalg.norm(poses[:, child] - poses[:, parents[child]], axis=2)
-    return (np.abs(got - lengths[child]) / lengths[child]).mean(axis=1)
+    got, skeleton = _bones(poses, parents, lengths)
+    return (np.abs(got - skeleton) / skeleton).mean(axis=1)
 
 
 def sample_labels(model, n_frames: int, random_state: int = 0) -> np.ndarray:

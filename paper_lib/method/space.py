@@ -27,7 +27,7 @@ from .clustering import cost_curve
 from .kmeans import kmeans
 from .pdm import LinearPDM
 from .periods import data_period, gait_onset, min_period_frames
-from .playback import bone_length_error
+from .playback import bone_length_error, relative_bone_lengths
 from .shapes import shape_matrix
 
 #: Models kept per space by :meth:`ShapeSpace.at` (a sweep over k = 2..90 fits in).
@@ -268,3 +268,7 @@ class ShapeSpace:
     def bone_length_error(self, poses) -> np.ndarray:
         """Mean relative bone-length error of each pose (n, J, 3) against the training skeleton."""
         return bone_length_error(poses, self.body_.parents, self.body_.bone_lengths)
+
+    def relative_bone_lengths(self, poses) -> np.ndarray:
+        """Each bone's length in each pose (n, J, 3) over the training skeleton's (n, bones)."""
+        return relative_bone_lengths(poses, self.body_.parents, self.body_.bone_lengths)

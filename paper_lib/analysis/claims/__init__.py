@@ -18,7 +18,7 @@ The flat names here are the current version's verdicts (``claims.period_multiple
 ``claims.verdict_of("5b", "v1").judge``.
 """
 
-from . import v1, v2, v3  # noqa: F401  (registers every version's verdicts)
+from . import v1, v2, v3, v4  # noqa: F401  (registers every version's verdicts)
 from . import protocol
 from .core import (Claim, Finding, REGISTRY, Test, across_models, combine, not_testable, per_model, rounded, rule,
                    scaled, successors, thresholds_of, verdict_of)
@@ -26,7 +26,7 @@ from .measures import (NotTestable, calibration, chain_cycles, elbow_strength, k
                        phase_matched_error, self_transitions, startup_states)
 from .protocol import (AMENDED, AMENDMENTS, AMENDMENTS_V3, CONCLUSION_RULE, CONCLUSIONS, CURRENT, ELBOW_RATIO, FAILS,
                        FIXED, FIXED_V2, FIXED_V3, HOLDS, KINDS, NOT_TESTABLE, PARTLY, PERIOD_TOLERANCE, PERTURBATIONS,
-                       PROTOCOL, PROTOCOL_V1, PROTOCOL_V2, PROTOCOL_V3, RESPONSE, SEEDS, UNSTABLE, VERDICTS, VERSIONS,
+                       PROTOCOL_V1, PROTOCOL_V2, PROTOCOL_V3, RESPONSE, SEEDS, UNSTABLE, VERDICTS, VERSIONS,
                        WRITTEN)
 from . import run
 from .run import (DIAGNOSTIC, FPS_LABEL, JUDGED, SEEDS_LABEL, Judgement, across, across_seeds, common, judge,
@@ -52,7 +52,7 @@ __all__ = ["Claim", "Finding", "REGISTRY", "Test", "across_models", "combine", "
            "elbow_strength", "k_enter", "k_sweep", "KSweep", "phase_matched_error", "self_transitions",
            "startup_states", "AMENDED", "AMENDMENTS", "AMENDMENTS_V3", "CONCLUSION_RULE", "CONCLUSIONS", "CURRENT",
            "ELBOW_RATIO", "FAILS", "FIXED", "FIXED_V2", "FIXED_V3", "HOLDS", "KINDS", "NOT_TESTABLE", "PARTLY",
-           "PERIOD_TOLERANCE", "PERTURBATIONS", "PROTOCOL", "PROTOCOL_V1", "PROTOCOL_V2", "PROTOCOL_V3", "RESPONSE",
+           "PERIOD_TOLERANCE", "PERTURBATIONS", "PROTOCOL_V1", "PROTOCOL_V2", "PROTOCOL_V3", "RESPONSE",
            "SEEDS", "UNSTABLE", "VERDICTS", "VERSIONS", "WRITTEN", "DIAGNOSTIC", "FPS_LABEL", "JUDGED", "SEEDS_LABEL",
            "Judgement", "across", "across_seeds", "common", "judge", "judge_batches", "judge_seeds", "judged_k",
            "nearest_margin", "perturbed_verdicts", "report", "robustness_batches", "summary", "unanimous", "protocol"]

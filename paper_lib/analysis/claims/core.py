@@ -90,6 +90,9 @@ class Claim:
     verdict: str
     figures: dict = field(default_factory=dict)
     tests: tuple[Test, ...] = ()
+    #: (v4 on) the verdict by each defensible measure of the claim, {measure: verdict}, the
+    #: first the one ``verdict`` is (the others are the choice-of-measure perturbation)
+    by_measure: tuple = ()
 
     @property
     def found(self) -> str:
@@ -122,6 +125,11 @@ class Finding:
     verdict: str
     figures: dict = field(default_factory=dict)
     tests: tuple[Test, ...] = ()
+    by_measure: tuple = ()  # ((measure, verdict), ...), the first the verdict's (see Claim)
+
+    def __post_init__(self):
+        if self.by_measure and self.by_measure[0][1] != self.verdict:
+            raise ValueError(f"the first measure's verdict ({self.by_measure[0][1]}) is the verdict ({self.verdict})")
 
 
 @dataclass(frozen=True)
@@ -185,7 +193,8 @@ def _judged(version: str, claim: str, written):
             found = written(*args, **kwargs)
         except NotTestable as exc:
             return not_testable(claim, statement, str(exc))
-        return Claim(claim, statement, found.paper, found.ours, found.verdict, found.figures, found.tests)
+        return Claim(claim, statement, found.paper, found.ours, found.verdict, found.figures, found.tests,
+                     found.by_measure)
 
     judge.__name__, judge.__qualname__, judge.__doc__ = written.__name__, written.__qualname__, written.__doc__
     judge.__module__, judge.__wrapped__ = written.__module__, written
@@ -272,10 +281,12 @@ ACROSS_CONCLUSION = {HOLDS: REPRODUCES, PARTLY: PARTLY_REPRODUCES, FAILS: DOES_N
                      NOT_TESTABLE: NOT_TESTABLE_HERE}
 
 
-def over_seeds(per_seed) -> tuple[str, int]:
-    """(the conclusion a majority of the seeds give, or "unstable" when none has one; how many
-    seeds give it) from one conclusion per seed."""
+def over_seeds(per_seed, fewest: int | None = None) -> tuple[str, int]:
+    """(the conclusion at least ``fewest`` of the seeds give (None: a majority), or "unstable"
+    when none has that many; how many seeds give the most common one) from one conclusion per
+    seed."""
     per_seed = list(per_seed)
     best = max(set(per_seed), key=lambda c: (per_seed.count(c), c))
     n = per_seed.count(best)
-    return (best if 2 * n > len(per_seed) else UNSTABLE), n
+    enough = 2 * n > len(per_seed) if fewest is None else n >= fewest
+    return (best if enough else UNSTABLE), n

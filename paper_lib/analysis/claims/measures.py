@@ -79,6 +79,40 @@ def calibration(curve, k: int):
     return (float(low), float(high)) if high > low else None
 
 
+def power_law(curve) -> tuple[float, np.ndarray]:
+    """(slope, fitted costs): the power law cost = c k^slope fitted to the cost curve by least
+    squares on log-log axes, over all its k (claim 1a's null, v4: a curve with no preferred
+    scale)."""
+    ks, costs = np.asarray(curve.ks, dtype=float), np.asarray(curve.costs, dtype=float)
+    keep = costs > 0
+    if keep.sum() < 3:
+        raise NotTestable("the cost curve has fewer than 3 positive costs")
+    slope, intercept = np.polyfit(np.log(ks[keep]), np.log(costs[keep]), 1)
+    return float(slope), np.exp(intercept) * ks ** slope
+
+
+def kneedle(ks, costs) -> int | None:
+    """The knee of a decreasing convex curve as the ``kneed`` library finds it (Satopaa et al.
+    2011's Kneedle, its default sensitivity S = 1); None when it finds none."""
+    from kneed import KneeLocator  # the reference implementation, imported only where it is used
+
+    knee = KneeLocator(np.asarray(ks, dtype=float), np.asarray(costs, dtype=float), curve="convex",
+                       direction="decreasing").knee
+    return None if knee is None else int(round(float(knee)))
+
+
+def knee_against_power_law(curve) -> tuple[int | None, int | None, float]:
+    """Claim 1a's second measure (v4): (the cost curve's kneedle knee, the knee of the power law
+    fitted to it, the power law's slope)."""
+    slope, fitted = power_law(curve)
+    return kneedle(curve.ks, curve.costs), kneedle(curve.ks, fitted), slope
+
+
+def natural_k_at(curve, tol: float) -> int:
+    """The natural k the gain rule gives the cost curve at tolerance ``tol`` (claim 1b, v4)."""
+    return natural_k(curve.ks, curve.costs, "gain", tol)
+
+
 # --- claim 2: the transition matrix -----------------------------------------------------------
 
 def never_left(model) -> tuple[int, ...]:
@@ -488,3 +522,50 @@ def blended_deformity(model) -> BlendedDeformity:
                             float(model.bone_length_error(model.poses(projected)).mean()), float(key.mean()),
                             float(model.distance_to_model(B).mean() / extent),
                             float(np.mean([len(p.eigenvalues) for p in model.patches_])), model.n_modes_)
+
+
+@dataclass(frozen=True)
+class Shortening:
+    """Claim 7's measures (v4) on one played cycle, per frame between two key frames and per bone
+    (relative lengths, 1 = the skeleton's), each against a baseline at the frame's position on
+    its line (the line's own weights): ``key``, the blend of the two key frames' bone lengths
+    (a straight line between two poses can only shorten a bone, so ``key`` - frame >= 0 by the
+    triangle inequality); ``captured``, the blend of the mean bone lengths of the captured frames
+    of the two key frames' clusters, as the PDM reconstructs them. ``pdm_error`` is the PDM's own
+    bending of the captured frames: their mean abs(length - 1)."""
+
+    interpolated: np.ndarray  # (frames, bones): the frames between key frames
+    projected: np.ndarray  # the same frames after projection onto the closest allowable shape
+    key: np.ndarray  # the blend of the key frames' lengths at each frame
+    captured: np.ndarray  # the blend of the key frames' clusters' captured frames' mean lengths
+    pdm_error: float
+    local_modes: float  # mean local modes kept per patch
+    n_modes: int
+
+    def baseline(self, against: str) -> np.ndarray:
+        if against not in ("key", "captured"):
+            raise ValueError(f"against must be 'key' or 'captured'; got {against!r}")
+        return self.key if against == "key" else self.captured
+
+    def shortening(self, against: str, projected: bool = False) -> float:
+        """Mean signed shortening, baseline minus the frames' lengths (positive: shorter)."""
+        return float(np.mean(self.baseline(against) - (self.projected if projected else self.interpolated)))
+
+    def scatter(self, against: str, projected: bool = False) -> float:
+        """Mean abs(frame's length - baseline) per bone: how far bones move either way."""
+        return float(np.mean(np.abs((self.projected if projected else self.interpolated) - self.baseline(against))))
+
+
+def shortening(model) -> Shortening:
+    """Claim 7a and 7b's measures (v4): :class:`Shortening` of one played cycle."""
+    B, (before, after, w) = _between_key_frames(model)
+    cycle = np.asarray(model.cycle_)
+    lengths = model.relative_bone_lengths
+    key = lengths(model.poses(model.key_frames()))
+    captured = lengths(model.poses(model.reduced_))
+    members = np.stack([captured[model.labels_ == c].mean(axis=0) for c in cycle])  # every cluster has members
+    w = w[:, None]
+    return Shortening(lengths(model.poses(B)), lengths(model.poses(model.closest_allowable(B)[0])),
+                      (1 - w) * key[before] + w * key[after], (1 - w) * members[before] + w * members[after],
+                      float(np.mean(np.abs(captured - 1))), float(np.mean([len(p.eigenvalues) for p in model.patches_])),
+                      model.n_modes_)

@@ -69,6 +69,13 @@ class Rule:
     threshold: str
     headline: str  # "paper_k" or "natural_k": where the paper states the claim
     once: bool = False  # judged once, not per k: the claim is about the natural k itself
+    #: (v4 on) the conclusion's own words for this claim: {conclusion: what it reads as} (a
+    #: claim of risk reads "not observed" for "does not reproduce")
+    words: tuple = ()
+    #: (v4 on) what the conclusion states beside its label: the scope of the measure (the frame
+    #: rate, say), and the figure of the models' first seed shown as its range over them
+    scope: str = ""
+    reports: str = ""
 
 
 PROTOCOL_V1 = (
@@ -642,16 +649,45 @@ OBJECTIONS = {"v3": (
                        "model's deciding test, and that model (reporting; no verdict changes)"),
 )}
 
-#: Every version as written, by name.
+@dataclass(frozen=True)
+class Concluding:
+    """How a version turns verdicts into conclusions: the rule's text and the day it was fixed;
+    ``seeds``, the fewest k-means seeds that must give a conclusion (None: a majority);
+    ``fragile_at``, how many perturbations changing a conclusion make it read "fragile" in place
+    of its label (None: never; it is marked fragile beside it); the perturbations as words."""
+
+    text: str
+    fixed: str
+    perturbations: tuple[str, ...] = ()
+    seeds: int | None = None
+    fragile_at: int | None = None
+    #: the factors RUN_STRIDES (which single-take runs are tallied) is moved by, as a perturbation
+    run_strides: tuple = ()
+
+
+#: Every version as written, by name (v4 on, each version's module writes its own: :func:`write`).
 WRITTEN = {"v1": PROTOCOL_V1, "v2": PROTOCOL_V2, "v3": PROTOCOL_V3}
 #: The versions in force, judged on the captures, and the current one: the version the command
 #: line and the notebooks' headlines judge by (the flat names of :mod:`paper_lib.analysis.claims`
 #: are its verdicts). A version is written, and committed, before it is in force.
-VERSIONS = {"v1": PROTOCOL_V1, "v2": PROTOCOL_V2, "v3": PROTOCOL_V3}
+IN_FORCE = ("v1", "v2", "v3")
 CURRENT = "v3"
-PROTOCOL = VERSIONS[CURRENT]
+VERSIONS = {v: WRITTEN[v] for v in IN_FORCE if v in WRITTEN}
 #: The amendments that made each version from the one before.
 AMENDED = {"v2": AMENDMENTS, "v3": AMENDMENTS_V3}
+#: Each version's conclusion rule (v1 and v2 had labels of their own, kept in their outputs).
+CONCLUDING = {"v3": Concluding(CONCLUSION_RULE, CONCLUSION_RULE_FIXED, PERTURBATIONS)}
+#: Each version's answers to the review that led to it: (point, found, what the version does,
+#: amendments).
+RESPONSES = {"v3": RESPONSE}
+
+
+def write(version: str, rules: tuple, amended: tuple, concluding: Concluding, response: tuple):
+    """Write a version kept in a module of its own (v4 on): its rows, its amendments, its
+    conclusion rule and its response; in force when :data:`IN_FORCE` names it."""
+    WRITTEN[version], AMENDED[version], CONCLUDING[version], RESPONSES[version] = rules, amended, concluding, response
+    if version in IN_FORCE:
+        VERSIONS[version] = rules
 
 
 def amendments(version: str) -> tuple[Amendment, ...]:
@@ -665,7 +701,9 @@ def amendments(version: str) -> tuple[Amendment, ...]:
     return tuple(out)
 
 
-#: The versions whose verdicts state their margins and are judged again under :data:`PERTURBATIONS`.
+#: The versions whose verdicts state their margins, and the one judged again under its
+#: perturbations (the current one: a version's perturbed verdicts are computed while it is current).
+MARGINS = ("v3", "v4")
 ROBUSTNESS = ("v3",)
 
 

@@ -22,8 +22,8 @@ from ...errors import ParameterError
 from ...method.model import PARAMETERS
 from . import measures as m
 from .core import Claim, margin_order, not_testable, rule, scaled, verdict_of
-from .protocol import (CURRENT, DEFORMITY_VARIANCE, DIAGNOSTIC_FPS, ELBOW_K_MAX, KINDS, NOT_TESTABLE, PATCH_VARIANCE,
-                       PERTURBATIONS, ROBUSTNESS, ROBUSTNESS_FPS, ROBUSTNESS_SEEDS, SEEDS, SWEEP_END_CLAIMS,
+from .protocol import (CONCLUDING, CURRENT, DEFORMITY_VARIANCE, DIAGNOSTIC_FPS, ELBOW_K_MAX, KINDS, MARGINS,
+                       NOT_TESTABLE, PATCH_VARIANCE, ROBUSTNESS, ROBUSTNESS_FPS, ROBUSTNESS_SEEDS, SEEDS, SWEEP_END_CLAIMS,
                        SWEEP_END_FACTOR, SWEEP_K_MAX, THRESHOLD_FACTORS, UNSTABLE, VERSIONS, WRITTEN, headline)
 
 #: MotionModel parameters of a model judged by the protocol (claim 1a's cost curve to k = 48).
@@ -330,9 +330,11 @@ def summary(judged: list[Judgement], version: str = CURRENT, perturbed: dict | N
     ``id`` ("5a"), ``number`` (5), ``part``, ``statement``, ``headline`` (the k name the paper
     states it at), ``verdicts`` and ``per_seed`` keyed by k name, ``figures`` (the first
     seed's numbers, or the reason the claim is not testable); for a version that states its
-    margins (:data:`~.protocol.ROBUSTNESS`), ``margin`` (the deciding test nearest its threshold
-    over the seeds) and, given the ``perturbed`` verdicts (:func:`perturbed_verdicts`), ``robust`` (no
-    perturbation changes the verdict) and ``perturbed``."""
+    margins (:data:`~.protocol.MARGINS`), ``margin`` (the deciding test nearest its threshold
+    over the seeds), for a claim with more than one measure ``by_measure`` (each measure's
+    verdict over the seeds, by k name) and, given the ``perturbed`` verdicts
+    (:func:`perturbed_verdicts`), ``robust`` (no perturbation changes the verdict) and
+    ``perturbed``."""
     stable = across_seeds(judged, version)
     rows = []
     for number, by_k in judged[0].claims[version].items():
@@ -342,7 +344,11 @@ def summary(judged: list[Judgement], version: str = CURRENT, perturbed: dict | N
                "verdicts": {name: v for name, (v, _) in stable[number].items()},
                "per_seed": {name: each for name, (_, each) in stable[number].items()},
                "figures": {name: c.found for name, c in by_k.items()}}
-        if version in ROBUSTNESS:
+        measures = {name: [n for n, _ in c.by_measure] for name, c in by_k.items() if c.by_measure}
+        if measures:
+            row["by_measure"] = {name: {n: common(dict(jd.claims[version][number][name].by_measure).get(n, NOT_TESTABLE)
+                                                  for jd in judged) for n in ns} for name, ns in measures.items()}
+        if version in MARGINS:
             row["margin"] = {name: nearest_margin([jd.claims[version][number][name] for jd in judged],
                                                   [jd.seed for jd in judged]) for name in by_k}
         if perturbed is not None:
@@ -377,7 +383,7 @@ def report(names, motions, kind: str | None, seeds, version: str = CURRENT, robu
     return {"motions": list(names), "kind": kind, "protocol": version, "seeds": seeds,
             "natural_k": first.k["natural_k"], "natural_k_per_seed": [j.k["natural_k"] for j in judged],
             "paper_k": first.k.get("paper_k"), "judged_at": first.k, "order": params.get("order", PARAMETERS["order"]),
-            **({"perturbations": list(PERTURBATIONS)} if robust else {}),
+            **({"perturbations": list(CONCLUDING[version].perturbations)} if robust else {}),
             "claims": summary(judged, version, perturbed),
             "warnings": ([UNKNOWN_KIND] if kind is None else []) + list(first.warnings)}
 
