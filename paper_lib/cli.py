@@ -115,12 +115,21 @@ def _synthesize(args):
                  on_the_spot=args.on_the_spot, video_fps=args.video_fps, say=lambda line: print(line, file=sys.stderr)))
 
 
+def _notebook(name: str, folder: Path) -> Path:
+    """A notebook given by path or by name in ``folder`` ("08_claims", "08_claims.ipynb")."""
+    for path in (Path(name), folder / name, folder / f"{name}.ipynb"):
+        if path.is_file() and path.suffix == ".ipynb":
+            return path
+    known = ", ".join(p.stem for p in sorted(folder.glob("*.ipynb")))
+    raise PaperLibError(f"{name}: no such notebook (a path, or one of {known})")
+
+
 def _figures(args):
     """Execute every notebook in place, each writing its figures; ``--jobs`` at a time."""
     from ._parallel import available_cores
     from .repro.notebooks import NOTEBOOK_DIR, missing_requirements, run_notebooks
 
-    paths = sorted(NOTEBOOK_DIR.glob("*.ipynb")) if not args.notebooks else [Path(p) for p in args.notebooks]
+    paths = sorted(NOTEBOOK_DIR.glob("*.ipynb")) if not args.notebooks else [_notebook(p, NOTEBOOK_DIR) for p in args.notebooks]
     if not paths:
         print(f"no notebooks in {NOTEBOOK_DIR}")
     missing = {p: missing_requirements(p) for p in paths}

@@ -88,8 +88,8 @@ def test_claims_json_at_both_k_over_seeds():
     assert out.returncode == 0, out.stderr
     result = strict_json(out.stdout)
     assert result["kind"] == "run" and result["paper_k"] == 25 and result["natural_k"] == 9
-    assert result["protocol"] == "v3" and result["seeds"] == [0, 1] and len(result["natural_k_per_seed"]) == 2
-    assert len(result["perturbations"]) == 4  # thresholds, the sweep's end, 60 fps, seeds 5-9
+    assert result["protocol"] == "v4" and result["seeds"] == [0, 1] and len(result["natural_k_per_seed"]) == 2
+    assert len(result["perturbations"]) == 6  # thresholds, the sweep's end, 60 fps, seeds 5-9, RUN_STRIDES, measure
     assert result["judged_at"] == {"paper_k": 25, "natural_k": 9, "figure_10_k": 15}
     assert [c["id"] for c in result["claims"]] == V3_IDS
     assert sorted({c["number"] for c in result["claims"]}) == list(range(1, 8))
@@ -106,6 +106,8 @@ def test_claims_json_at_both_k_over_seeds():
     assert by_id["6a"]["verdicts"]["natural_k"] == "not testable"  # claim 6 is the walk's
     assert "holds 1.71 of its periods" in by_id["5b"]["figures"]["natural_k"]  # too short for a multiple
     assert "no start-up" in by_id["3b"]["figures"]["paper_k"]
+    for claim in ("1a", "7a", "7b"):  # more than one measure: each one's verdict, keyed like the verdicts
+        assert "paper_k" in by_id[claim]["by_measure"] and set(by_id[claim]["by_measure"]) <= set(by_id[claim]["verdicts"])
     v1 = strict_json(run("claims", "16_35", "--json", "--seeds", "1", "--protocol", "v1").stdout)
     assert [c["id"] for c in v1["claims"]] == ["1a", "2a", "3", "4", "5a", "5b", "6", "7"]
     assert "margin" not in v1["claims"][0] and "perturbations" not in v1  # v1 states no margins
@@ -179,6 +181,12 @@ def test_an_unknown_trial_is_named_with_the_registered_ones():
     out = run("claims", "99_99")
     assert out.returncode == 2 and "Traceback" not in out.stderr
     assert "99_99 is not a registered trial" in out.stderr and "16_32" in out.stderr
+
+
+def test_figures_names_a_missing_notebook_with_the_known_ones():
+    out = run("figures", "99_nothing")
+    assert out.returncode == 2 and "Traceback" not in out.stderr
+    assert "99_nothing: no such notebook" in out.stderr and "08_claims" in out.stderr
 
 
 def test_claims_offers_no_k_since_it_chooses_its_own():

@@ -92,7 +92,7 @@ class Conclusion:
     #: (v4 on) the conclusion at the stated thresholds by the first measure, before "depends on
     #: the measure" or "fragile" replaced it; the conclusion by each measure, {measure: conclusion};
     #: the protocol's words for its labels ({label: reads}); the scope it states; the figure it
-    #: reports, {model: value} on the first seed
+    #: reports, {model: (value, verdict)} on the first seed
     stated: str = ""
     by_measure: dict = field(default_factory=dict)
     words: dict = field(default_factory=dict)
@@ -302,8 +302,8 @@ class Matrix:
                 by_measure = {n: over_seeds(self._seed_conclusions(
                     version, lambda s, i, n=n: cell(s, i, measure=n)), fewest)[0] for n in measures}
                 reported = {} if not r.reports else {
-                    s: self.judged[s][0].claim(r.claim, name, version).figures.get(r.reports)
-                    for s in self.headline_sets(version)}
+                    s: (c.figures.get(r.reports), c.verdict) for s in self.headline_sets(version)
+                    for c in [self.judged[s][0].claim(r.claim, name, version)]}
             label, agreeing = over_seeds(per_seed, fewest)
             changed = tuple(p for p, each in others.items() if each and over_seeds(each, fewest)[0] != label)
             edges = [(s, e) for s, e in edges if e is not None and e["relative margin"] is not None]

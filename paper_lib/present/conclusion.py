@@ -1,6 +1,6 @@
 """What the replication concludes about the paper, computed from the verdict matrix of the
-current protocol (:meth:`~paper_lib.analysis.verdicts.Matrix.conclusions`, by
-:data:`~paper_lib.analysis.claims.protocol.CONCLUSION_RULE`): a few sentences, what reproduces,
+current protocol (:meth:`~paper_lib.analysis.verdicts.Matrix.conclusions`, by the version's
+rule, :data:`~paper_lib.analysis.claims.protocol.CONCLUDING`): a few sentences, what reproduces,
 what does not, what cannot be tested on these data and why, and how robust each finding is, and
 one compact table beside them. The README and the site's landing page quote it."""
 
@@ -10,11 +10,15 @@ from collections import Counter
 
 from .. import paper
 from ..analysis import claims
-from ..analysis.claims.protocol import (CONCLUSION_RULE_FIXED, CONCLUSIONS, DOES_NOT_REPRODUCE, ERRATA_FOUND,
-                                        NOT_TESTABLE_HERE, OBJECTIONS, PARTLY_REPRODUCES, REPRODUCES, UNSTABLE)
+from ..analysis.claims.protocol import (CONCLUDING, DOES_NOT_REPRODUCE, ERRATA_FOUND, NOT_TESTABLE_HERE,
+                                        OBJECTIONS, PARTLY_REPRODUCES, REPRODUCES, UNSTABLE)
+from ..analysis.claims.v4 import DEPENDS_ON_MEASURE, FRAGILE_CONCLUSION
 from .tables import table
 
 K_WORDS = {"paper_k": "the paper's k", "natural_k": "the natural k"}
+#: The order the conclusion names its labels in.
+ORDER = (REPRODUCES, PARTLY_REPRODUCES, DOES_NOT_REPRODUCE, DEPENDS_ON_MEASURE, FRAGILE_CONCLUSION, UNSTABLE,
+         NOT_TESTABLE_HERE)
 
 
 def _counts(c) -> str:
@@ -31,7 +35,7 @@ def _counts(c) -> str:
 def _robustness(c) -> str:
     if c.robust is None:
         return "not checked"
-    return "robust" if c.robust else "fragile: " + ", ".join(c.changed_by)
+    return "robust" if c.robust else "changed by " + ", ".join(c.changed_by)
 
 
 def _holds_per_seed(c) -> str:
@@ -74,59 +78,100 @@ def _why_not(matrix, c, version) -> str:
     return "; ".join(f"{why} ({n})" for why, n in reasons.most_common(2))
 
 
+def _reads(c) -> str:
+    """The conclusion as the rule words it: its label (the claim's own words for it), with what a
+    fragile conclusion or one that depends on the measure stands on."""
+    if c.label == FRAGILE_CONCLUSION:
+        return f"fragile (at the stated thresholds: {c.words.get(c.stated, c.stated)})"
+    if c.label == DEPENDS_ON_MEASURE:
+        return "depends on the measure (" + "; ".join(f"{m}: {c.words.get(v, v)}" for m, v in c.by_measure.items()) + ")"
+    return c.reads
+
+
+def _note(c) -> str:
+    """What the conclusion states beside its label: its scope, and the figure it reports over the
+    models it holds on (first seed; claim 4: the k from which the period stays within)."""
+    notes = [c.scope] if c.scope else []
+    if c.scope and claims.FPS_LABEL in c.changed_by:
+        notes.append(f"its conclusion changes at {claims.FPS_LABEL}")
+    held = [v for v, verdict in c.reported.values() if verdict == claims.HOLDS]
+    known = [v for v in held if v is not None]
+    if known:
+        notes.append(f"where it holds at the paper's k ({len(held)} of {len(c.reported)} models, first seed), it "
+                     f"holds at every k from K on, K = {min(known)}-{max(known)}")
+    return "; ".join(n for n in notes if n) or "-"
+
+
 def conclusion_table(matrix, version: str = claims.CURRENT) -> str:
-    """One row per claim: the paper's words, the k, the conclusion with how many seeds give it,
-    the models it holds on per seed (what the rule reads), the verdicts' counts over the models
-    (a model whose verdict differs between seeds counts as unstable), the robustness, the model
-    whose deciding test is nearest its threshold with its relative margin (negative: on the failing
-    side), and the open objections to the claim."""
+    """One row per claim, five columns a reader takes in at a glance: the claim, the paper's
+    words, the conclusion with how many seeds give it, its robustness (the perturbations that
+    change it), and what it rests on (its scope, the open objections)."""
     return _table(matrix, matrix.conclusions(version), version)
 
 
 def _table(matrix, found, version: str) -> str:
     n = len(matrix.seeds)
-    rows = [(c.claim, c.paper, K_WORDS[c.k_name], f"{c.label} ({c.agreeing} of {n} seeds)", _holds_per_seed(c),
-             _counts(c), _robustness(c), _edge(c), ", ".join(_objections(c.claim, version)) or "-")
-            for c in found]
-    return table(rows, ("claim", "the paper says", "at", "conclusion", f"holds on, seeds {matrix.seeds[0]}-{matrix.seeds[-1]}",
-                        "verdicts over the models (stable over the seeds)", "robustness",
-                        "nearest its threshold (relative margin)", "open objections"))
+    rows = []
+    for c in found:
+        note = _note(c)
+        objections = _objections(c.claim, version)
+        if objections:
+            note = f"disputed: {', '.join(objections)}" + ("" if note == "-" else f"; {note}")
+        rows.append((c.claim, c.paper, f"{_reads(c)}, {c.agreeing} of {n} seeds", _robustness(c), note))
+    return table(rows, ("claim", "the paper says", "conclusion", "robustness", "rests on"))
+
+
+def details_table(matrix, version: str = claims.CURRENT) -> str:
+    """The conclusion's working, one row per claim: the k, each seed's conclusion, the models it
+    holds on per seed (what the rule reads), the verdicts' counts over the models (a model whose
+    verdict differs between seeds counts as unstable), the conclusion by each measure, and the
+    model whose deciding test is nearest its threshold with its relative margin (negative: on the
+    failing side)."""
+    rows = [(c.claim, K_WORDS[c.k_name], ", ".join(c.per_seed), _holds_per_seed(c), _counts(c),
+             "; ".join(f"{m}: {v}" for m, v in c.by_measure.items()) or "one measure", _edge(c))
+            for c in matrix.conclusions(version)]
+    return table(rows, ("claim", "at", f"per seed ({matrix.seeds[0]}-{matrix.seeds[-1]})", "holds on, per seed",
+                        "verdicts over the models (stable over the seeds)", "by measure",
+                        "nearest its threshold (relative margin)"))
 
 
 def conclusion(matrix, version: str = claims.CURRENT) -> str:
     """The conclusion as Markdown: a lead paragraph, one bullet per conclusion label naming its
     claims with their robustness (the reasons beside "not testable here"), then
-    :func:`conclusion_table`."""
+    :func:`conclusion_table` (:func:`details_table` has the working)."""
     found = matrix.conclusions(version)
     sets = matrix.headline_sets(version)
     walks = sum(matrix.kinds[s] == "walk" for s in sets)
-    by = {label: [c for c in found if c.label == label] for label in CONCLUSIONS}
+    rank = {label: i for i, label in enumerate(ORDER)}
+    labels = sorted({c.reads for c in found}, key=lambda r: min(rank[c.label] for c in found if c.reads == r))
+    by = {label: [c for c in found if c.reads == label] for label in labels}
     seeds = f"{matrix.seeds[0]}-{matrix.seeds[-1]}"
     elbow = matrix.tally("1a", "natural_k", version)
     lead = (f"Judged by protocol {version} on {len(sets)} models of the CMU captures ({walks} walks, "
             f"{len(sets) - walks} runs), k-means seeds {seeds}, each claim at the k the paper states it for "
             f"({', '.join(f'{kind} {k}' for kind, k in paper.CLUSTERS.items())}), {len(found)} claims: "
             + "; ".join(f"{label}: {len(by[label])}" + (f" ({n} disputed)" if (n := _n_disputed(by[label], version))
-                                                          else "") for label in CONCLUSIONS if by[label]) + ". "
+                                                          else "") for label in labels if by[label]) + ". "
             f"The paper's k is a choice these cost curves do not single out: {elbow['does not hold']} of "
             f"{elbow['tested']} show no elbow at all (claim 1a).")
     words = {REPRODUCES: "**Reproduces**", PARTLY_REPRODUCES: "**Partly reproduces**",
              DOES_NOT_REPRODUCE: "**Does not reproduce**", UNSTABLE: "**Unstable across seeds**",
-             NOT_TESTABLE_HERE: "**Not testable on these data**"}
+             NOT_TESTABLE_HERE: "**Not testable on these data**", DEPENDS_ON_MEASURE: "**Depends on the measure**",
+             FRAGILE_CONCLUSION: "**Fragile**"}
     bullets = []
-    for label in CONCLUSIONS:
-        if not by[label]:
-            continue
+    for label in labels:
         items = []
         for c in by[label]:
-            why = f": {_why_not(matrix, c, version)}" if label == NOT_TESTABLE_HERE else ""
+            why = f": {_why_not(matrix, c, version)}" if c.label == NOT_TESTABLE_HERE else ""
             disputed = _objections(c.claim, version)
-            items.append(f"{c.claim} ({c.paper}; {_robustness(c)}"
+            stated = (f"; {_reads(c)}" if c.label in (DEPENDS_ON_MEASURE, FRAGILE_CONCLUSION) else
+                      f"; {c.agreeing} of {len(matrix.seeds)} seeds" if c.label == UNSTABLE else "")
+            items.append(f"{c.claim} ({c.paper}{stated}; {_robustness(c)}"
                          + (f"; disputed: {', '.join(disputed)}" if disputed else "") + f"){why}")
-        bullets.append(f"* {words[label]}: " + "; ".join(items) + ".")
+        bullets.append(f"* {words.get(label, '**' + label.capitalize() + '**')}: " + "; ".join(items) + ".")
     robust = [c for c in found if c.robust]
     disputed_robust = _n_disputed(robust, version)
-    rule = f"The rule, fixed on {CONCLUSION_RULE_FIXED} before any {version} verdict: {claims.CONCLUSION_RULE}."
+    rule = CONCLUDING[version]
     objections = [(i, o) for i, o in enumerate(OBJECTIONS.get(version, ()), 1) if not o.answered]
     disputed = ("" if not objections else
                 f"**Disputed.** Open objections to {version}, found {ERRATA_FOUND}, answered by no amendment yet "
@@ -135,7 +180,6 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
     return "\n\n".join(part for part in [
         lead, "\n".join(bullets),
         f"{len(robust)} of {len(found)} conclusions are robust to every perturbation "
-        f"({'; '.join(claims.PERTURBATIONS)})" + (f", {disputed_robust} of them disputed" if disputed_robust else "")
-        + f". {rule} The rule reads each seed's verdicts (the table's 'holds on' "
-        "column); the counts beside them are the verdicts stable over the seeds, a model whose verdict differs "
-        "between seeds counted as unstable.", disputed, _table(matrix, found, version)] if part)
+        f"({'; '.join(rule.perturbations)})" + (f", {disputed_robust} of them disputed" if disputed_robust else "")
+        + f". The rule, fixed on {rule.fixed} before any {version} verdict: {rule.text}.", disputed,
+        _table(matrix, found, version)] if part)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..analysis.claims import CURRENT, NOT_TESTABLE, RESPONSE, VERSIONS, nearest_margin, unanimous
+from ..analysis.claims import CURRENT, NOT_TESTABLE, VERSIONS, nearest_margin, unanimous
 from ..analysis.claims import protocol
 from ..analysis.claims.protocol import (DIAGNOSTIC_FPS, ELBOW_K_MAX, ERRATA, ERRATA_FOUND, OBJECTIONS,
                                         headline)
@@ -205,15 +205,15 @@ def spacing_table(matrix, version: str = CURRENT, k_names=("paper_k", "natural_k
 FPS = f"{DIAGNOSTIC_FPS:g}"
 
 
-def response_table(matrix, earlier: str = "v2", later: str = CURRENT) -> str:
-    """The response to the third review (:data:`~paper_lib.analysis.claims.protocol.RESPONSE`):
-    per point what it found, what the later version changed, the amendments it rests on and the
+def response_table(matrix, earlier: str = "v3", later: str = CURRENT) -> str:
+    """The response to the review that led to ``later`` (:data:`~paper_lib.analysis.claims.protocol.RESPONSES`):
+    per point what it found, what the later version does, the amendments it rests on and the
     cells those amendments bear on among the moves from ``earlier`` (each move counted once;
     a move can bear on more than one amendment)."""
     moves = matrix.moves(earlier, later)
     moving = {f"A{i}" for i, a in enumerate(protocol.amendments(later), 1) if a.moves_cells}
     rows = []
-    for point, found, does, amendments in RESPONSE:
+    for point, found, does, amendments in protocol.RESPONSES[later]:
         hits = [mv for mv in moves if set(amendments) & set(mv.amendments)]
         gone = sum(mv.into_not_testable for mv in hits)
         if not amendments:
@@ -227,13 +227,19 @@ def response_table(matrix, earlier: str = "v2", later: str = CURRENT) -> str:
                         f"moves from {earlier} on the claims they bear on"))
 
 
-def errata_table(version: str = CURRENT) -> str:
+def _next(version: str) -> str:
+    return f"v{int(version[1:]) + 1}"
+
+
+def errata_table(version: str = "v3") -> str:
     """The errata to the versions' written texts (:data:`~paper_lib.analysis.claims.protocol.ERRATA`)
     and the objections to ``version``, open or answered (:data:`~paper_lib.analysis.claims.protocol.OBJECTIONS`),
     with who found them and when."""
     errata = table([(f"E{i}", e.version, e.where, e.said, e.correction) for i, e in enumerate(ERRATA, 1)],
                    ("erratum", "version", "where", "it said", "correction"))
-    objections = table([(f"O{i}", ", ".join(o.claims), o.found, o.remedy, o.answered or "open")
+    later = dict((p, does) for p, _, does, _ in protocol.RESPONSES.get(_next(version), ()))
+    objections = table([(f"O{i}", ", ".join(o.claims), o.found, o.remedy,
+                         o.answered or (f"{_next(version)}: {later[f'O{i}']}" if f"O{i}" in later else "open"))
                         for i, o in enumerate(OBJECTIONS.get(version, ()), 1)],
                        ("objection", "claims", "found", "what a later version would change", "status"))
     return (f"Found {ERRATA_FOUND}.\n\n**Errata.** The texts stay as committed.\n\n{errata}\n\n"
@@ -276,3 +282,21 @@ def runs_table(matrix) -> str:
         rows.append((s, len(matrix.members[s]), fmt(jd.strides, ".2f"),
                      ", ".join(v for v in VERSIONS if s in matrix.headline_sets(v)) or "none"))
     return table(rows, ("run", "takes", "strides (data periods) in the training set", "tallied by"))
+
+
+def conclusion_moves_table(matrix, earlier: str, later: str = CURRENT) -> str:
+    """Each claim's conclusion under ``earlier`` and under ``later`` (both by their own rules, on
+    the same fits), and the amendments of ``later`` that bear on the claim (those that change
+    only how it is reported or tallied marked so); a claim whose conclusion did not move is left
+    out."""
+    before = {c.claim: c for c in matrix.conclusions(earlier)}
+    rows = []
+    for c in matrix.conclusions(later):
+        old = before.get(c.claim)
+        if old is None or old.reads == c.reads:
+            continue
+        bearing = [f"A{i}" + ("" if a.moves_cells else " (reporting)") for i, a in
+                   enumerate(protocol.amendments(later), 1) if c.claim in a.claims or "conclusion" in a.claims]
+        rows.append((c.claim, f"{old.reads} ({old.agreeing} of {len(matrix.seeds)} seeds)",
+                     f"{c.reads} ({c.agreeing} of {len(matrix.seeds)} seeds)", ", ".join(bearing)))
+    return table(rows, ("claim", f"{earlier}'s conclusion", f"{later}'s conclusion", f"{later}'s amendments bearing on it"))
