@@ -170,14 +170,16 @@ def test_the_conclusion_names_each_claim_under_its_label_with_its_robustness():
     assert "on 2 models" in lead and "1 walks, 1 runs" in lead and "2 of 2 show no elbow" in lead
     assert "does not reproduce: 2 (1 disputed)" in lead  # 1a and 7a fail on every seed; O1 bears on 7a
     reproduces = next(b for b in bullets.splitlines() if b.startswith("* **Reproduces**"))
-    assert "4 (" in reproduces and "fragile: tolerance x0.8" in reproduces  # 1 of 2 holds under it: partly
+    assert "4 (" in reproduces and "changed by tolerance x0.8" in reproduces  # 1 of 2 holds under it: partly
     assert "7a (" in next(b for b in bullets.splitlines() if b.startswith("* **Does not reproduce**"))
     table = text.split("\n\n")[-1].splitlines()
     assert table[0].startswith("| claim | the paper says |") and len(table) == 2 + len(claims.WRITTEN["v3"])
     seven = next(r for r in table if r.startswith("| 7a |"))
-    assert "| 0, 0, 0 of 2 |" in seven  # on each seed, the models it holds on: what the rule reads
+    assert "| does not reproduce, 3 of 3 seeds | robust |" in seven
+    details = next(r for r in conclusion.details_table(m, "v3").splitlines() if r.startswith("| 7a |"))
+    assert "| 0, 0, 0 of 2 |" in details  # on each seed, the models it holds on: what the rule reads
     disputed = [f"O{i}" for i, o in enumerate(claims.protocol.OBJECTIONS["v3"], 1) if "7a" in o.claims and not o.answered]
-    assert disputed and f"disputed: {', '.join(disputed)}" in bullets and seven.endswith(f"| {', '.join(disputed)} |")
+    assert disputed and f"disputed: {', '.join(disputed)}" in bullets and seven.endswith(f"| disputed: {', '.join(disputed)} |")
     assert "**Disputed.**" in text
 
 

@@ -162,7 +162,8 @@ def test_fit_warns_when_the_periods_differ_by_more_than_the_protocols_ten_percen
 @pytest.mark.parametrize("args, allowed", [
     (["--help"], ()),
     (["fit", "16_35", "--json"], ()),
-    (["claims", "16_35", "--json", "--seeds", "1", "--no-robustness"], ("scipy",)),  # claim 5a's rank correlation: scipy.stats
+    # claim 5a's rank correlation (scipy.stats); kneed, claim 1a's knee (v4), imports matplotlib and scipy.signal
+    (["claims", "16_35", "--json", "--seeds", "1", "--no-robustness"], ("scipy", "matplotlib")),
 ])
 def test_a_command_imports_only_what_it_uses(args, allowed):
     import subprocess

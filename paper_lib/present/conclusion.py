@@ -143,7 +143,7 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
     sets = matrix.headline_sets(version)
     walks = sum(matrix.kinds[s] == "walk" for s in sets)
     rank = {label: i for i, label in enumerate(ORDER)}
-    labels = sorted({c.reads for c in found}, key=lambda r: min(rank[c.label] for c in found if c.reads == r))
+    labels = sorted({c.reads for c in found}, key=lambda r: (min(rank[c.label] for c in found if c.reads == r), r))
     by = {label: [c for c in found if c.reads == label] for label in labels}
     seeds = f"{matrix.seeds[0]}-{matrix.seeds[-1]}"
     elbow = matrix.tally("1a", "natural_k", version)
