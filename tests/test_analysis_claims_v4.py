@@ -266,7 +266,7 @@ def test_a_claim_of_risk_reads_observed_or_not_observed():
     got = conclusions({"w": [v4_judgement({"5b": FAILS})] * 5}, {"w": "walk"})
     assert got["5b"].label == DOES_NOT_REPRODUCE and got["5b"].reads == "not observed"
     assert got["5a"].reads == got["5a"].label  # no words of its own
-    assert got["4"].reported == {"w": (12, HOLDS)}  # claim 4 reports the k from which it holds
+    assert got["4"].reported == {"w": (12, HOLDS, 30)}  # claim 4 reports the k from which it holds
 
 
 def test_the_runs_tallied_are_perturbed_as_a_threshold():

@@ -25,6 +25,9 @@ from ..data import load_trial, registry
 from . import claims, study
 from .claims.core import ACROSS_CONCLUSION, conclusion, over_seeds
 from .claims.v4 import DEPENDS_ON_MEASURE, FRAGILE_CONCLUSION, RUN_STRIDES_LABEL
+
+#: The perturbation a claim with measures that disagree is changed by.
+MEASURE_LABEL = "the choice of measure"
 from .claims.protocol import (amendments, CONCLUDING, NOT_TESTABLE_HERE, DEFORMITY_VARIANCE, PATCH_VARIANCE_CALIBRATION, ROBUSTNESS, RUN_MODELS,
                               RUN_STRIDES, THRESHOLD_FACTORS)
 
@@ -92,7 +95,7 @@ class Conclusion:
     #: (v4 on) the conclusion at the stated thresholds by the first measure, before "depends on
     #: the measure" or "fragile" replaced it; the conclusion by each measure, {measure: conclusion};
     #: the protocol's words for its labels ({label: reads}); the scope it states; the figure it
-    #: reports, {model: (value, verdict)} on the first seed
+    #: reports, {model: (value, verdict, the k judged)} on the first seed
     stated: str = ""
     by_measure: dict = field(default_factory=dict)
     words: dict = field(default_factory=dict)
@@ -302,7 +305,7 @@ class Matrix:
                 by_measure = {n: over_seeds(self._seed_conclusions(
                     version, lambda s, i, n=n: cell(s, i, measure=n)), fewest)[0] for n in measures}
                 reported = {} if not r.reports else {
-                    s: (c.figures.get(r.reports), c.verdict) for s in self.headline_sets(version)
+                    s: (c.figures.get(r.reports), c.verdict, self.judged[s][0].k[name]) for s in self.headline_sets(version)
                     for c in [self.judged[s][0].claim(r.claim, name, version)]}
             label, agreeing = over_seeds(per_seed, fewest)
             changed = tuple(p for p, each in others.items() if each and over_seeds(each, fewest)[0] != label)
@@ -310,12 +313,14 @@ class Matrix:
             edge = min(edges, key=lambda x: abs(x[1]["relative margin"]), default=None)
             stated = label
             tested = {c for c in by_measure.values() if c != NOT_TESTABLE_HERE}
-            if len(tested) > 1:
+            if len(tested) > 1:  # the choice of measure is a perturbation that changes it
+                changed += (MEASURE_LABEL,)
                 label = DEPENDS_ON_MEASURE
             elif rule and rule.fragile_at is not None and len(changed) >= rule.fragile_at:
                 label = FRAGILE_CONCLUSION
             rows.append(Conclusion(r.claim, r.paper, name, label, agreeing, per_seed, holds, counts,
-                                   None if version not in self.perturbed else not changed, changed, edge, stated,
+                                   None if version not in self.perturbed and not changed else not changed, changed, edge,
+                                   stated,
                                    by_measure, dict(r.words), r.scope, reported))
         return tuple(rows)
 

@@ -10,7 +10,7 @@ from collections import Counter
 
 from .. import paper
 from ..analysis import claims
-from ..analysis.claims.protocol import (CONCLUDING, DOES_NOT_REPRODUCE, ERRATA_FOUND, NOT_TESTABLE_HERE,
+from ..analysis.claims.protocol import (CONCLUDING, FOUND, DOES_NOT_REPRODUCE, ERRATA_FOUND, NOT_TESTABLE_HERE,
                                         OBJECTIONS, PARTLY_REPRODUCES, REPRODUCES, UNSTABLE)
 from ..analysis.claims.v4 import DEPENDS_ON_MEASURE, FRAGILE_CONCLUSION
 from .tables import table
@@ -94,11 +94,16 @@ def _note(c) -> str:
     notes = [c.scope] if c.scope else []
     if c.scope and claims.FPS_LABEL in c.changed_by:
         notes.append(f"its conclusion changes at {claims.FPS_LABEL}")
-    held = [v for v, verdict in c.reported.values() if verdict == claims.HOLDS]
-    known = [v for v in held if v is not None]
-    if known:
-        notes.append(f"where it holds at the paper's k ({len(held)} of {len(c.reported)} models, first seed), it "
-                     f"holds at every k from K on, K = {min(known)}-{max(known)}")
+    tested = {s: (v, k) for s, (v, verdict, k) in c.reported.items() if verdict != claims.NOT_TESTABLE}
+    held = {s: (v, k) for s, (v, verdict, k) in c.reported.items() if verdict == claims.HOLDS}
+    if held:  # claim 4: where it holds at the paper's k, whether it also holds below it, or leaves it above
+        below = [f"{s} {v}" for s, (v, k) in held.items() if v is not None and v <= k]
+        above = [f"{s} (back from {v})" if v is not None else f"{s} (out at the sweep's end)"
+                 for s, (v, k) in held.items() if v is None or v > k]
+        notes.append(f"holds at the paper's k on {len(held)} of {len(tested)} models (first seed)"
+                     + (f"; on {len(below)} of them at every k from K on, K below the paper's k: "
+                        f"{', '.join(below)}" if below else "")
+                     + (f"; leaves the tolerance above the paper's k on {', '.join(above)}" if above else ""))
     return "; ".join(n for n in notes if n) or "-"
 
 
@@ -147,13 +152,22 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
     by = {label: [c for c in found if c.reads == label] for label in labels}
     seeds = f"{matrix.seeds[0]}-{matrix.seeds[-1]}"
     elbow = matrix.tally("1a", "natural_k", version)
+    knees = [f for s in sets for f in [matrix.judged[s][0].claim("1a", "natural_k", version).figures]
+             if f.get("kneedle knee") is not None]
+    if knees:
+        lo, hi = min(f["kneedle knee"] for f in knees), max(f["kneedle knee"] for f in knees)
+        same = sum(f["kneedle knee"] == f["power law's knee"] for f in knees)
+        scale = (f"No cost curve singles out the paper's k: {elbow['does not hold']} of {elbow['tested']} show no "
+                 f"elbow by the elbow strength, and the kneedle knees lie at k = {lo}-{hi}, where the power law "
+                 f"fitted to each curve puts its own on {same} of {len(knees)} (claim 1a).")
+    else:
+        scale = (f"The paper's k is a choice these cost curves do not single out: {elbow['does not hold']} of "
+                 f"{elbow['tested']} show no elbow at all (claim 1a).")
     lead = (f"Judged by protocol {version} on {len(sets)} models of the CMU captures ({walks} walks, "
             f"{len(sets) - walks} runs), k-means seeds {seeds}, each claim at the k the paper states it for "
             f"({', '.join(f'{kind} {k}' for kind, k in paper.CLUSTERS.items())}), {len(found)} claims: "
             + "; ".join(f"{label}: {len(by[label])}" + (f" ({n} disputed)" if (n := _n_disputed(by[label], version))
-                                                          else "") for label in labels if by[label]) + ". "
-            f"The paper's k is a choice these cost curves do not single out: {elbow['does not hold']} of "
-            f"{elbow['tested']} show no elbow at all (claim 1a).")
+                                                          else "") for label in labels if by[label]) + ". " + scale)
     words = {REPRODUCES: "**Reproduces**", PARTLY_REPRODUCES: "**Partly reproduces**",
              DOES_NOT_REPRODUCE: "**Does not reproduce**", UNSTABLE: "**Unstable across seeds**",
              NOT_TESTABLE_HERE: "**Not testable on these data**", DEPENDS_ON_MEASURE: "**Depends on the measure**",
@@ -174,7 +188,8 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
     rule = CONCLUDING[version]
     objections = [(i, o) for i, o in enumerate(OBJECTIONS.get(version, ()), 1) if not o.answered]
     disputed = ("" if not objections else
-                f"**Disputed.** Open objections to {version}, found {ERRATA_FOUND}, answered by no amendment yet "
+                f"**Disputed.** Open objections to {version}, found {FOUND.get(version, ERRATA_FOUND)}, answered by no "
+                "amendment yet "
                 "(each claim's conclusion stands as the rule gives it): "
                 + "; ".join(f"O{i} ({', '.join(o.claims)}): {o.found}" for i, o in objections) + ".")
     return "\n\n".join(part for part in [

@@ -7,8 +7,10 @@ import numpy as np
 
 from ..analysis.claims import CURRENT, NOT_TESTABLE, VERSIONS, nearest_margin, unanimous
 from ..analysis.claims import protocol
-from ..analysis.claims.protocol import (DIAGNOSTIC_FPS, ELBOW_K_MAX, ERRATA, ERRATA_FOUND, OBJECTIONS,
+from ..analysis.claims.protocol import (DIAGNOSTIC_FPS, ELBOW_K_MAX, OBJECTIONS,
                                         headline)
+from ..analysis.claims.core import over_seeds
+from ..analysis.claims.v4 import DEPENDS_ON_MEASURE
 from ..analysis.verdicts import CLAIMS, V2_OF, seed_spread
 
 OUTCOME_HEADERS = ("setting", "modes t", "natural k", "k", "cycle length", "data period (fr)",
@@ -219,7 +221,7 @@ def response_table(matrix, earlier: str = "v3", later: str = CURRENT) -> str:
         if not amendments:
             moved = "- (reporting)"
         elif not set(amendments) & moving:
-            moved = "- (which models are tallied)"
+            moved = "- (reporting or tallying: no cell moves)"
         else:
             moved = f"{len(hits)} ({gone} into not testable)" if hits else "none"
         rows.append((point, found, does, ", ".join(amendments) or "-", moved))
@@ -231,20 +233,25 @@ def _next(version: str) -> str:
     return f"v{int(version[1:]) + 1}"
 
 
-def errata_table(version: str = "v3") -> str:
-    """The errata to the versions' written texts (:data:`~paper_lib.analysis.claims.protocol.ERRATA`)
-    and the objections to ``version``, open or answered (:data:`~paper_lib.analysis.claims.protocol.OBJECTIONS`),
-    with who found them and when."""
-    errata = table([(f"E{i}", e.version, e.where, e.said, e.correction) for i, e in enumerate(ERRATA, 1)],
-                   ("erratum", "version", "where", "it said", "correction"))
+def objections_table(version: str) -> str:
+    """The objections to ``version`` (:data:`~paper_lib.analysis.claims.protocol.OBJECTIONS`), each
+    open, answered by reporting, or answered by the next version's response."""
     later = dict((p, does) for p, _, does, _ in protocol.RESPONSES.get(_next(version), ()))
-    objections = table([(f"O{i}", ", ".join(o.claims), o.found, o.remedy,
-                         o.answered or (f"{_next(version)}: {later[f'O{i}']}" if f"O{i}" in later else "open"))
-                        for i, o in enumerate(OBJECTIONS.get(version, ()), 1)],
-                       ("objection", "claims", "found", "what a later version would change", "status"))
-    return (f"Found {ERRATA_FOUND}.\n\n**Errata.** The texts stay as committed.\n\n{errata}\n\n"
+    return table([(f"O{i}", ", ".join(o.claims), o.found, o.remedy,
+                   o.answered or (f"{_next(version)}: {later[f'O{i}']}" if f"O{i}" in later else "open"))
+                  for i, o in enumerate(OBJECTIONS.get(version, ()), 1)],
+                 ("objection", "claims", "found", "what a later version would change", "status"))
+
+
+def errata_table(version: str = "v3") -> str:
+    """The errata to the versions' written texts (:func:`~paper_lib.analysis.claims.protocol.errata`)
+    and the objections to ``version`` (:func:`objections_table`), with who found them and when."""
+    errata = table([(f"E{i}", e.version, e.where, e.said, e.correction) for i, e in enumerate(protocol.errata(), 1)],
+                   ("erratum", "version", "where", "it said", "correction"))
+    found = "; ".join(f"those of {v}, {when}" for v, when in protocol.FOUND.items())
+    return (f"Found: {found}.\n\n**Errata.** The texts stay as committed.\n\n{errata}\n\n"
             f"**Objections to {version}.** An open one is answered by no amendment yet, and the conclusion marks "
-            f"its claims as disputed; an answered one was answered by reporting alone.\n\n{objections}")
+            f"its claims as disputed; an answered one was answered by reporting alone.\n\n{objections_table(version)}")
 
 
 def margins_table(matrix, version: str = CURRENT) -> str:
@@ -285,18 +292,28 @@ def runs_table(matrix) -> str:
 
 
 def conclusion_moves_table(matrix, earlier: str, later: str = CURRENT) -> str:
-    """Each claim's conclusion under ``earlier`` and under ``later`` (both by their own rules, on
-    the same fits), and the amendments of ``later`` that bear on the claim (those that change
-    only how it is reported or tallied marked so); a claim whose conclusion did not move is left
-    out."""
+    """Each claim whose conclusion moved from ``earlier`` to ``later`` (both by their own rules,
+    on the same fits), and what moved it, with the amendments of ``later`` behind it: its per-seed
+    conclusions (the verdicts moved: the amendments of the claim that move cells), the conclusion
+    rule (the same per-seed conclusions read another way: the rule's amendment), or its words (a
+    claim that reads its label in words of its own)."""
     before = {c.claim: c for c in matrix.conclusions(earlier)}
+    amended = list(enumerate(protocol.amendments(later), 1))
     rows = []
     for c in matrix.conclusions(later):
         old = before.get(c.claim)
         if old is None or old.reads == c.reads:
             continue
-        bearing = [f"A{i}" + ("" if a.moves_cells else " (reporting)") for i, a in
-                   enumerate(protocol.amendments(later), 1) if c.claim in a.claims or "conclusion" in a.claims]
+        causes = []
+        if old.per_seed != c.per_seed:
+            causes.append(("its verdicts", [i for i, a in amended if c.claim in a.claims and a.moves_cells]))
+        if c.label == DEPENDS_ON_MEASURE:
+            causes.append(("its measures", [i for i, a in amended if c.claim in a.claims and a.moves_cells]))
+        elif over_seeds(c.per_seed)[0] != c.label:
+            causes.append(("the conclusion rule", [i for i, a in amended if "conclusion" in a.claims]))
+        if c.reads != c.label:
+            causes.append(("its words", [i for i, a in amended if c.claim in a.claims and not a.moves_cells]))
         rows.append((c.claim, f"{old.reads} ({old.agreeing} of {len(matrix.seeds)} seeds)",
-                     f"{c.reads} ({c.agreeing} of {len(matrix.seeds)} seeds)", ", ".join(bearing)))
-    return table(rows, ("claim", f"{earlier}'s conclusion", f"{later}'s conclusion", f"{later}'s amendments bearing on it"))
+                     f"{c.reads} ({c.agreeing} of {len(matrix.seeds)} seeds)",
+                     "; ".join(f"{what} ({', '.join(f'A{i}' for i in ids) or 'no amendment'})" for what, ids in causes)))
+    return table(rows, ("claim", f"{earlier}'s conclusion", f"{later}'s conclusion", "what moved it"))

@@ -690,10 +690,21 @@ def write(version: str, rules: tuple, amended: tuple, concluding: Concluding, re
         VERSIONS[version] = rules
 
 
+#: Errata found later, written beside the version they correct (v4 on: in its module), and who
+#: found each version's errata and objections, and when.
+LATER_ERRATA: list = []
+FOUND = {"v3": ERRATA_FOUND}
+
+
+def errata() -> tuple[Erratum, ...]:
+    """Every erratum, numbered E1, ... in this order: v1-v3's (:data:`ERRATA`), then the later ones."""
+    return ERRATA + tuple(LATER_ERRATA)
+
+
 def amendments(version: str) -> tuple[Amendment, ...]:
-    """The amendments that made ``version``, as :data:`ERRATA` correct what they bear on."""
+    """The amendments that made ``version``, as the errata (:func:`errata`) correct what they bear on."""
     out = list(AMENDED[version])
-    for e in ERRATA:
+    for e in errata():
         if e.version == version and e.where.startswith("A") and e.where[1:].isdigit():
             a = out[int(e.where[1:]) - 1]
             out[int(e.where[1:]) - 1] = replace(a, claims=a.claims if e.claims is None else e.claims,

@@ -19,9 +19,9 @@ from ... import paper
 from . import measures as m
 from . import protocol
 from .core import Finding, Test, inherit, rounded, verdict, verdict_of
-from .protocol import (DEFORMITY_VARIANCE, DOES_NOT_REPRODUCE, ELBOW_RATIO, FAILS, HOLDS, K_TOLERANCE, PARTLY,
+from .protocol import (FOUND, LATER_ERRATA, OBJECTIONS, DEFORMITY_VARIANCE, DOES_NOT_REPRODUCE, ELBOW_RATIO, FAILS, HOLDS, K_TOLERANCE, PARTLY,
                        PATCH_VARIANCE, PERIOD_TOLERANCE, PERTURBATIONS, PROTOCOL_V3, REDUCTION, REPRODUCES, ROBUSTNESS_FPS,
-                       SEEDS, SPEED_TOLERANCE, THRESHOLD_FACTORS, Amendment, Concluding, Rule)
+                       SEEDS, SPEED_TOLERANCE, THRESHOLD_FACTORS, Amendment, Concluding, Erratum, Objection, Rule)
 
 # --- v4's thresholds (fixed before any v4 verdict was computed; see FIXED_V4) --------------------
 #: Claim 7a: a deformity is "slight" when the frames' mean shortening is at most this many times
@@ -353,6 +353,55 @@ def projection(model, *, reduction=REDUCTION) -> Finding:
                    f"keeping {s.local_modes:.1f} of {s.n_modes} modes", key, _shortening_figures(s, model),
                    key_tests, ((AGAINST_KEY, key), (AGAINST_CAPTURED, captured)))
 
+
+# --- found after v4 was put in force ---------------------------------------------------------------
+# (the text above stays as committed; these say what it got wrong, and what a later version should take up)
+
+FOUND["v4"] = ("2026-12-25, an independent referee of v4 reading the files, the git history and notebook 08's outputs "
+               "after v4 was put in force, and recomputing the verdict matrix")
+
+LATER_ERRATA.extend((
+    Erratum("v4", "A1", "against the key frames the shortening is >= 0 by the triangle inequality, so there only its "
+            "size is tested (implying the second baseline, the captured frames', could fail)",
+            "the key frames are their clusters' hard means, and a mean pose's bone is never longer than the mean of "
+            "its lengths: the captured frames' baseline is at least the key frames', so 'shortening > 0' cannot "
+            "fail on either (the referee: 0 of every frame and bone negative on the 8 models); the two baselines "
+            "differ in size only"),
+    Erratum("v4", "FIXED_V4", "on them 7a's size test and 1b's comparison at 1% could be foreseen",
+            "also foreseeable: 7a's sign against the captured frames (8 of 8 in the review), 7b's two outcomes (the "
+            "signed cut passing, the scatter rising on 8 of 8), and 1b failing at 0.1% too (the review's ranges)"),
+))
+
+OBJECTIONS["v4"] = (
+    Objection(("7a",), "'slight' is tested on the mean only: the mean shortening is 0.04-0.15 of the PDM's own "
+              "bending (margins +82% to +96%, beyond any x0.8/x1.2 perturbation), while the largest shortening is "
+              "1.4-3.1% of a bone, 1.0-2.0 x the PDM's mean bending: a 'slight' read on the peak gives partly on 8 "
+              "of 8", "judge 'slight' on the distribution too (a high percentile against the PDM's own bending at "
+              "the same percentile), as a second measure; drop the captured baseline, which adds nothing to the sign"),
+    Objection(("7b",), "the signed cut passes any movement of the bones that averages out: after projection the mean "
+              "shortening is -0.035% to +0.018% while the per-bone scatter rises on 8 of 8 (16_32: 0.069% -> "
+              "0.121%); by the total deviation, projection does not reduce the deformity",
+              "judge 7b on the total per-bone deviation (and on the deviation from the skeleton's lengths)"),
+    Objection(("1a",), "'depends on the measure' rests on one model: the kneedle 'partly' comes from 07_01 alone "
+              "(its knee at 4, its fitted power law's at 7); no curve has a knee or an elbow within 20% of 25 or 30 "
+              "by either measure", "show how many models each measure's conclusion rests on"),
+    Objection(("1b",), "robust only because the common tolerance is not perturbed: at 0.2% the walks' mean k is above "
+              "the runs' on 5 of 5 seeds (partly), at 0.5% and 0.15% on 4 of 5; no tolerance from 2% to 0.05% puts "
+              "every walk above every run; the walks' mean exceeds the runs' by at most about 1.3 clusters, against "
+              "the paper's 5", "sweep the common tolerance as a choice of measure"),
+    Objection(("3b", "5a"), "'fragile (at the stated thresholds: unstable)' files a seed split under 'fragile' and hides "
+              "that every seed and every perturbation gives reproduces or partly reproduces, never does not reproduce",
+              "read a seed split as 'unstable' before 'fragile', with the range of conclusions it spans"),
+    Objection(("6b",), "on 38_02 6b holds on an infinite ratio (no steady frame lies off the cycle); on seeds 2-4 the "
+              "claim rests on 16_32 and that ratio", "a ratio with a floor, or say what an infinite ratio means",
+              answered="rejected: the ratio is infinite because the off-cycle clusters hold start-up frames and no "
+                       "steady ones, the claim's strongest case, not a degenerate one; its margin shows as unbounded"),
+    Objection(("4",), "its note ('holds at every k from K on, K = 4-83') is false: it holds from k = 4, 7 and 16 on on "
+              "three models, leaves the tolerance above the paper's k on two (back from 56 and 83), is out at the "
+              "sweep's end on a third, and counted an untestable model", "word it per model",
+              answered="reporting: the conclusion names, per model, where it also holds below the paper's k and "
+                       "where it leaves the tolerance above it, of the models that can test it"),
+)
 
 __all__ = ["AGAINST_CAPTURED", "AGAINST_KEY", "AMENDMENTS_V4", "COMMON_TOLERANCES", "CONCLUSION_RULE_V4",
            "DEPENDS_ON_MEASURE", "ELBOW", "FIXED_V4", "FRAGILE_AT", "FRAGILE_CONCLUSION", "KNEE", "PERTURBATIONS_V4",
