@@ -6,6 +6,7 @@ import numpy as np
 from paper_lib.analysis import claims
 from paper_lib.method.clustering import CostCurve
 from paper_lib.method.markov import MarkovChain
+from paper_lib.method.playback import relative_bone_lengths
 
 
 class Toy:
@@ -170,3 +171,41 @@ class Blended(Toy):
 
     def bone_length_error(self, poses):
         return self.error(np.asarray(poses)[:, 0])
+
+
+class Bones(Toy):
+    """A body of one bone of length 1, from joint 0 at the origin to joint 1 at the reduced
+    coordinates (so a pose's bone is the frame itself); two clusters, 5 frames each per visit;
+    key frames ``key0`` and ``key1`` (their clusters' means), every captured frame of a cluster
+    at ``captured[c]``; projection is ``project`` (frames -> frames)."""
+
+    def __init__(self, key0, key1, captured=None, project=None):
+        super().__init__([loop([0, 1], 5)], data_period=10)
+        self._keys = np.array([key0, key1], dtype=float)
+        frames = self._keys if captured is None else np.asarray(captured, dtype=float)
+        self.reduced_ = frames[self.labels_]
+        self._project = project or (lambda B: B)
+        self.patch_variance_kept, self.n_modes_ = 0.95, 3
+        self.patches_ = (type("Patch", (), {"eigenvalues": np.ones(2)})(),)
+
+    def cycle_dwell_times(self):
+        return np.array([5.0, 5.0])
+
+    def key_frames(self):
+        return self._keys[list(self.cycle_)]
+
+    def synthesize(self, project=True):
+        t = np.arange(10.0)
+        w = np.where(t < 5, t / 5, (t - 5) / 5)[:, None]
+        a, b = self.key_frames()
+        return np.where(t[:, None] < 5, (1 - w) * a + w * b, (1 - w) * b + w * a)
+
+    def poses(self, B):
+        B = np.asarray(B, dtype=float)
+        return np.stack([np.zeros_like(B), B], axis=1)
+
+    def relative_bone_lengths(self, poses):
+        return relative_bone_lengths(poses, np.array([-1, 0]), np.array([0.0, 1.0]))
+
+    def closest_allowable(self, B):
+        return self._project(np.asarray(B, dtype=float)), None

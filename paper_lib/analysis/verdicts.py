@@ -101,6 +101,10 @@ class Conclusion:
     words: dict = field(default_factory=dict)
     scope: str = ""
     reported: dict = field(default_factory=dict)
+    #: (v5 on) the conclusions its seeds and its perturbations give, in the rule's order; and per
+    #: measure the models it rests on on the first seed, {measure: (holds or partly, tested)}
+    spans: tuple = ()
+    measure_models: dict = field(default_factory=dict)
 
     @property
     def reads(self) -> str:
@@ -245,6 +249,16 @@ class Matrix:
                     return tuple(n for n, _ in c.by_measure)
         return ()
 
+    def _measure_models(self, claim: str, version: str, k_name: str, measure: str) -> tuple[int, int]:
+        """(the models a measure of a claim holds or partly holds on, the models it can test) on
+        the first seed; for a claim judged across models, (1 or 0, 1)."""
+        if claim in claims.across_models(version):
+            got = dict(self._cross(claim, version, k_name, self.judged)[0].by_measure).get(measure, claims.NOT_TESTABLE)
+            return int(got in (claims.HOLDS, claims.PARTLY)), int(got != claims.NOT_TESTABLE)
+        got = [dict(self.judged[s][0].claims[version][claim][k_name].by_measure).get(measure, claims.NOT_TESTABLE)
+               for s in self.headline_sets(version)]
+        return sum(v in (claims.HOLDS, claims.PARTLY) for v in got), sum(v != claims.NOT_TESTABLE for v in got)
+
     def conclusions(self, version: str = claims.CURRENT) -> tuple[Conclusion, ...]:
         """Every claim's conclusion at its headline k, in the protocol's order, by the version's
         rule (:data:`~paper_lib.analysis.claims.protocol.CONCLUDING`): over the seeds, over the
@@ -316,12 +330,19 @@ class Matrix:
             if len(tested) > 1:  # the choice of measure is a perturbation that changes it
                 changed += (MEASURE_LABEL,)
                 label = DEPENDS_ON_MEASURE
+            elif rule and rule.unstable_first and label == claims.UNSTABLE:
+                pass
             elif rule and rule.fragile_at is not None and len(changed) >= rule.fragile_at:
                 label = FRAGILE_CONCLUSION
+            spans = ()
+            if rule and rule.unstable_first:
+                seen = set(per_seed) | {c for each in others.values() for c in each}
+                spans = tuple(c for c in claims.CONCLUSIONS if c in seen)
+            measure_models = {} if not (rule and rule.unstable_first) else {
+                n: self._measure_models(r.claim, version, name, n) for n in measures}
             rows.append(Conclusion(r.claim, r.paper, name, label, agreeing, per_seed, holds, counts,
                                    None if version not in self.perturbed and not changed else not changed, changed, edge,
-                                   stated,
-                                   by_measure, dict(r.words), r.scope, reported))
+                                   stated, by_measure, dict(r.words), r.scope, reported, spans, measure_models))
         return tuple(rows)
 
     def moves(self, earlier: str, later: str) -> list[Move]:

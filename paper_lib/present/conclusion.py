@@ -84,7 +84,12 @@ def _reads(c) -> str:
     if c.label == FRAGILE_CONCLUSION:
         return f"fragile (at the stated thresholds: {c.words.get(c.stated, c.stated)})"
     if c.label == DEPENDS_ON_MEASURE:
-        return "depends on the measure (" + "; ".join(f"{m}: {c.words.get(v, v)}" for m, v in c.by_measure.items()) + ")"
+        return "depends on the measure (" + "; ".join(
+            f"{m}: {c.words.get(v, v)}" + (f" on {c.measure_models[m][0]} of {c.measure_models[m][1]} models"
+                                           if m in c.measure_models and c.measure_models[m][1] > 1 else "")
+            for m, v in c.by_measure.items()) + ")"
+    if c.label == UNSTABLE and len(c.spans) > 1:
+        return f"unstable (its seeds and perturbations span {', '.join(c.words.get(x, x) for x in c.spans)})"
     return c.reads
 
 

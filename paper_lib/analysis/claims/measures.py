@@ -551,6 +551,14 @@ class Shortening:
         """Mean signed shortening, baseline minus the frames' lengths (positive: shorter)."""
         return float(np.mean(self.baseline(against) - (self.projected if projected else self.interpolated)))
 
+    def shortening_percentile(self, q: float) -> float:
+        """The signed shortening against the key frames at percentile ``q`` of every frame and bone."""
+        return float(np.percentile(self.key - self.interpolated, q))
+
+    def skeleton_error(self, projected: bool = False) -> float:
+        """Mean abs(length - 1) of the frames' bones: their deviation from the skeleton's lengths."""
+        return float(np.mean(np.abs((self.projected if projected else self.interpolated) - 1)))
+
     def scatter(self, against: str, projected: bool = False) -> float:
         """Mean abs(frame's length - baseline) per bone: how far bones move either way."""
         return float(np.mean(np.abs((self.projected if projected else self.interpolated) - self.baseline(against))))
@@ -569,3 +577,9 @@ def shortening(model) -> Shortening:
                       (1 - w) * key[before] + w * key[after], (1 - w) * members[before] + w * members[after],
                       float(np.mean(np.abs(captured - 1))), float(np.mean([len(p.eigenvalues) for p in model.patches_])),
                       model.n_modes_)
+
+
+def bending_percentile(model, q: float) -> float:
+    """The PDM's own bending of the captured frames' bones at percentile ``q`` (of every frame and
+    bone: abs(length / skeleton's - 1)) (claim 7a's second measure, v5)."""
+    return float(np.percentile(np.abs(model.relative_bone_lengths(model.poses(model.reduced_)) - 1), q))

@@ -663,6 +663,8 @@ class Concluding:
     fragile_at: int | None = None
     #: the factors RUN_STRIDES (which single-take runs are tallied) is moved by, as a perturbation
     run_strides: tuple = ()
+    #: a seed split reads "unstable" whatever the perturbations do (v5 on)
+    unstable_first: bool = False
 
 
 #: Every version as written, by name (v4 on, each version's module writes its own: :func:`write`).
@@ -714,7 +716,7 @@ def amendments(version: str) -> tuple[Amendment, ...]:
 
 #: The versions whose verdicts state their margins, and the one judged again under its
 #: perturbations (the current one: a version's perturbed verdicts are computed while it is current).
-MARGINS = ("v3", "v4")
+MARGINS = ("v3", "v4", "v5")
 ROBUSTNESS = ("v4",)
 
 
