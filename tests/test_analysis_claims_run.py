@@ -60,32 +60,34 @@ def gait(tmp_path_factory):
 
 def test_the_current_version_is_judged_with_its_perturbations_on_its_own_sweep(gait):
     model = pl.MotionModel(**claims.JUDGED).fit(gait).model_
-    jd = claims.judge(model, "walk", versions=("v4",))
-    assert list(jd.claims) == ["v4"] and list(jd.claims["v4"]) == list(claims.per_model("v4"))
+    now = claims.CURRENT
+    jd = claims.judge(model, "walk", versions=(now,))
+    assert list(jd.claims) == [now] and list(jd.claims[now]) == list(claims.per_model(now))
     for number, by_k in jd.perturbed.items():
-        entry = claims.verdict_of(number, "v4")
+        entry = claims.verdict_of(number, now)
         for name in jd.k:
             assert list(by_k[name]) == claims.run.perturbation_labels(entry)
             assert set(by_k[name].values()) <= set(claims.VERDICTS)
     assert claims.run.SWEEP_LABEL in jd.perturbed["5a"]["paper_k"] and "tolerance x0.8" in jd.perturbed["4"]["paper_k"]
-    assert set(jd.values["v4"]) == {"1b", "2b"}  # what the claims across models read of this one
-    seven = jd.claim("7a", "paper_k", "v4")
+    assert set(jd.values[now]) == {"1b", "2b"}  # what the claims across models read of this one
+    seven = jd.claim("7a", "paper_k", now)
     if seven.verdict != claims.NOT_TESTABLE:
         assert seven.figures["patch_variance_kept"] == claims.protocol.PATCH_VARIANCE
     assert jd.strides == pytest.approx(model.n_frames_ / model.data_period_frames_)
     assert claims.judge(model, "walk", versions=("v3",)).perturbed == {}  # only the version in force is perturbed
 
 
-def test_the_v4_report_has_margins_robustness_and_its_perturbations(gait, monkeypatch):
+def test_the_current_report_has_margins_robustness_and_its_perturbations(gait, monkeypatch):
     # two refits in place of five, and the natural k only (a short sweep), for time
     monkeypatch.setattr(claims.run, "ROBUSTNESS_SEEDS", (5, 6))
-    r = claims.report(["gait"], [gait], None, [0], "v4")
-    assert r["protocol"] == "v4" and r["perturbations"] == list(claims.protocol.CONCLUDING["v4"].perturbations)
+    now = claims.CURRENT
+    r = claims.report(["gait"], [gait], None, [0], now)
+    assert r["protocol"] == now and r["perturbations"] == list(claims.protocol.CONCLUDING[now].perturbations)
     for row in r["claims"]:
         assert set(row["robust"]) == set(row["verdicts"]) == set(row["margin"]) == set(r["judged_at"])
         for name, robust in row["robust"].items():
             flips = [v for v in row["perturbed"][name].values() if v != row["verdicts"][name]]
             assert robust == (not flips)
             assert claims.SEEDS_LABEL in row["perturbed"][name] and claims.FPS_LABEL in row["perturbed"][name]
-    quick = claims.report(["gait"], [gait], None, [0], "v4", robustness=False)
+    quick = claims.report(["gait"], [gait], None, [0], now, robustness=False)
     assert "robust" not in quick["claims"][0] and "margin" in quick["claims"][0]

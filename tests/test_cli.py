@@ -2,6 +2,7 @@ import json
 
 import pytest
 
+from paper_lib.analysis import claims
 from paper_lib.repro.notebooks import missing_requirements
 
 from command import run, run_process, strict_json
@@ -88,7 +89,7 @@ def test_claims_json_at_both_k_over_seeds():
     assert out.returncode == 0, out.stderr
     result = strict_json(out.stdout)
     assert result["kind"] == "run" and result["paper_k"] == 25 and result["natural_k"] == 9
-    assert result["protocol"] == "v4" and result["seeds"] == [0, 1] and len(result["natural_k_per_seed"]) == 2
+    assert result["protocol"] == claims.CURRENT and result["seeds"] == [0, 1] and len(result["natural_k_per_seed"]) == 2
     assert len(result["perturbations"]) == 6  # thresholds, the sweep's end, 60 fps, seeds 5-9, RUN_STRIDES, measure
     assert result["judged_at"] == {"paper_k": 25, "natural_k": 9, "figure_10_k": 15}
     assert [c["id"] for c in result["claims"]] == V3_IDS
