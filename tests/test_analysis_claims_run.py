@@ -63,18 +63,19 @@ def test_the_current_version_is_judged_with_its_perturbations_on_its_own_sweep(g
     now = claims.CURRENT
     jd = claims.judge(model, "walk", versions=(now,))
     assert list(jd.claims) == [now] and list(jd.claims[now]) == list(claims.per_model(now))
-    for number, by_k in jd.perturbed.items():
+    for number, by_k in jd.perturbed[now].items():
         entry = claims.verdict_of(number, now)
         for name in jd.k:
             assert list(by_k[name]) == claims.run.perturbation_labels(entry)
             assert set(by_k[name].values()) <= set(claims.VERDICTS)
-    assert claims.run.SWEEP_LABEL in jd.perturbed["5a"]["paper_k"] and "tolerance x0.8" in jd.perturbed["4"]["paper_k"]
+    assert claims.run.SWEEP_LABEL in jd.perturbed[now]["5a"]["paper_k"]
+    assert "tolerance x0.8" in jd.perturbed[now]["4"]["paper_k"]
     assert set(jd.values[now]) == {"1b", "2b"}  # what the claims across models read of this one
     seven = jd.claim("7a", "paper_k", now)
     if seven.verdict != claims.NOT_TESTABLE:
         assert seven.figures["patch_variance_kept"] == claims.protocol.PATCH_VARIANCE
     assert jd.strides == pytest.approx(model.n_frames_ / model.data_period_frames_)
-    assert claims.judge(model, "walk", versions=("v3",)).perturbed == {}  # only the version in force is perturbed
+    assert claims.judge(model, "walk", versions=("v2",)).perturbed == {}  # v2 states no margins
 
 
 def test_the_current_report_has_margins_robustness_and_its_perturbations(gait, monkeypatch):

@@ -181,7 +181,7 @@ def test_a_threshold_moved_by_20_percent_flips_a_verdict_within_20_percent_of_it
 def _judgement(verdict, perturbed, tests=()):
     c = claims.Claim("2a", "-", "-", "-", verdict, {}, tests)
     return claims.Judgement({"paper_k": 30}, {"v3": {"2a": {"paper_k": c}}}, None, (),
-                            perturbed={"2a": {"paper_k": perturbed}})
+                            perturbed={"v3": {"2a": {"paper_k": perturbed}}})
 
 
 def test_a_verdict_any_perturbation_changes_is_not_robust():

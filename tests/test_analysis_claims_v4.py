@@ -177,7 +177,7 @@ def v4_judgement(verdict=None, perturbed=None, strides=2.0, by_measure=None, pii
     values = {"v4": {"1b": {n: flat for n in verdicts.K_NAMES}, "2b": {n: pii for n in verdicts.K_NAMES}}}
     moved = {c: {n: dict((perturbed or {}).get(c, {})) if n == "paper_k" else {} for n in verdicts.K_NAMES}
              for c in claims.per_model("v4")}
-    return claims.Judgement({"paper_k": 30, "natural_k": 9}, {"v4": judged}, None, (), values=values, perturbed=moved,
+    return claims.Judgement({"paper_k": 30, "natural_k": 9}, {"v4": judged}, None, (), values=values, perturbed={"v4": moved},
                             strides=strides)
 
 

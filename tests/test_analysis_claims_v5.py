@@ -74,7 +74,7 @@ def v5_judgement(verdict=None, perturbed=None, by_measure=None):
     values = {"v5": {"1b": {n: flat for n in verdicts.K_NAMES}, "2b": {n: 0.9 for n in verdicts.K_NAMES}}}
     moved = {c: {n: dict((perturbed or {}).get(c, {})) if n == "paper_k" else {} for n in verdicts.K_NAMES}
              for c in claims.per_model("v5")}
-    return claims.Judgement({"paper_k": 30, "natural_k": 9}, {"v5": judged}, None, (), values=values, perturbed=moved,
+    return claims.Judgement({"paper_k": 30, "natural_k": 9}, {"v5": judged}, None, (), values=values, perturbed={"v5": moved},
                             strides=2.0)
 
 

@@ -104,7 +104,7 @@ def v3_judgement(verdict=None, perturbed=None, strides=2.0, elbow_k=30, pii=0.9,
     values = {"v3": {"1b": {n: elbow for n in verdicts.K_NAMES}, "2b": {n: pii for n in verdicts.K_NAMES}}}
     moved = {c: {n: dict(perturbed.get(c, {})) if n == "paper_k" else {} for n in verdicts.K_NAMES}
              for c in claims.per_model("v3")}
-    return claims.Judgement({"paper_k": 30, "natural_k": 9}, {"v3": judged}, None, (), values=values, perturbed=moved,
+    return claims.Judgement({"paper_k": 30, "natural_k": 9}, {"v3": judged}, None, (), values=values, perturbed={"v3": moved},
                             strides=strides)
 
 

@@ -167,6 +167,10 @@ class Matrix:
         return [entry.judge({s: value(s, i) for s in walks}, {s: value(s, i) for s in runs}, **thresholds)
                 for i in range(len(judged[sets[0]]))]
 
+    def across_seeds(self, claim: str, version: str, k_name: str) -> list:
+        """A claim judged across models (1b, 2b) on the version's sets, one Claim per seed."""
+        return self._cross(claim, version, k_name, self.judged)
+
     def _cross_names(self, claim: str, version: str) -> tuple[str, ...]:
         r = claims.rule(version, claim)
         return (r.headline,) if r.once else K_NAMES
@@ -293,7 +297,7 @@ class Matrix:
                 def cell(s, i, label=None, measure=None):
                     jd = self.judged[s][i]
                     if label is not None:
-                        return jd.perturbed[r.claim][name][label]
+                        return jd.perturbed[version][r.claim][name][label]
                     c = jd.claims[version][r.claim][name]
                     return c.verdict if measure is None else dict(c.by_measure).get(measure, claims.NOT_TESTABLE)
 
@@ -307,7 +311,7 @@ class Matrix:
                 others = {}
                 if version in self.perturbed:
                     first = self.headline_sets(version)[0]
-                    for label in self.judged[first][0].perturbed.get(r.claim, {}).get(name, {}):
+                    for label in self.judged[first][0].perturbed.get(version, {}).get(r.claim, {}).get(name, {}):
                         others[label] = self._seed_conclusions(version, lambda s, i, label=label: cell(s, i, label))
                     for i, label in enumerate((claims.SEEDS_LABEL, claims.FPS_LABEL)):
                         refits = self.refits.get(version, {})
@@ -405,12 +409,14 @@ def run(sets=None, seeds=claims.SEEDS, n_jobs=None, robustness: bool = True, **p
     matrix = Matrix(names, {n: tuple(sets[n][0]) for n in names}, {n: sets[n][1] for n in names}, tuple(seeds),
                     judged, stable)
     refits, perturbed = {}, {}
-    for version in robust:
-        tallied = matrix.headline_sets(version)
-        done = claims.judge_batches(claims.robustness_batches([work[n] for n in tallied], version, seeds, **params),
+    if robust:  # one pass of refits over the sets any of them tallies, judged by all of them
+        tallied = tuple(dict.fromkeys(n for version in robust for n in matrix.headline_sets(version)))
+        done = claims.judge_batches(claims.robustness_batches([work[n] for n in tallied], robust, seeds, **params),
                                     n_jobs)
-        refits[version] = {n: (done[0][i], done[1][i]) for i, n in enumerate(tallied)}
-        perturbed[version] = {n: claims.perturbed_verdicts(judged[n], *refits[version][n], version) for n in tallied}
+        for version in robust:
+            mine = matrix.headline_sets(version)
+            refits[version] = {n: (done[0][i], done[1][i]) for i, n in enumerate(tallied) if n in mine}
+            perturbed[version] = {n: claims.perturbed_verdicts(judged[n], *refits[version][n], version) for n in mine}
     return Matrix(names, matrix.members, matrix.kinds, tuple(seeds), judged, stable, refits, perturbed)
 
 

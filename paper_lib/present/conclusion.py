@@ -8,6 +8,8 @@ from __future__ import annotations
 
 from collections import Counter
 
+import numpy as np
+
 from .. import paper
 from ..analysis import claims
 from ..analysis.claims.protocol import (CONCLUDING, FOUND, DOES_NOT_REPRODUCE, ERRATA_FOUND, NOT_TESTABLE_HERE,
@@ -85,7 +87,8 @@ def _reads(c) -> str:
         return f"fragile (at the stated thresholds: {c.words.get(c.stated, c.stated)})"
     if c.label == DEPENDS_ON_MEASURE:
         return "depends on the measure (" + "; ".join(
-            f"{m}: {c.words.get(v, v)}" + (f" on {c.measure_models[m][0]} of {c.measure_models[m][1]} models"
+            f"{m}: {c.words.get(v, v)}" + (f" (holds or partly holds on {c.measure_models[m][0]} of "
+                                           f"{c.measure_models[m][1]} models, first seed)"
                                            if m in c.measure_models and c.measure_models[m][1] > 1 else "")
             for m, v in c.by_measure.items()) + ")"
     if c.label == UNSTABLE and len(c.spans) > 1:
@@ -93,10 +96,30 @@ def _reads(c) -> str:
     return c.reads
 
 
-def _note(c) -> str:
-    """What the conclusion states beside its label: its scope, and the figure it reports over the
-    models it holds on (first seed; claim 4: the k from which the period stays within)."""
+def _gaps(matrix, c, version: str) -> str:
+    """For a claim that compares walks with runs by several measures (1b): over the measures that
+    give each model a k and over the seeds, the walks' mean k minus the runs' mean k, against the
+    paper's."""
+    if c.claim not in claims.across_models(version) or not c.by_measure:
+        return ""
+    gaps = [float(np.mean(list(f["walks"].values())) - np.mean(list(f["runs"].values())))
+            for got in matrix.across_seeds(c.claim, version, c.k_name) for m in c.by_measure
+            for f in [got.figures.get(m)] if isinstance(f, dict) and {"walks", "runs"} <= set(f)]
+    if not gaps:
+        return ""
+    held = [m for m, v in c.by_measure.items() if v == REPRODUCES]
+    return (f"{'no measure reproduces it' if not held else 'reproduced by ' + ', '.join(held)}; the walks' mean k "
+            f"minus the runs' is {min(gaps):+.1f} to {max(gaps):+.1f} clusters over the measures and seeds (the "
+            f"paper: {paper.CLUSTERS['walk'] - paper.CLUSTERS['run']:+d})")
+
+
+def _note(c, matrix=None, version: str = claims.CURRENT) -> str:
+    """What the conclusion states beside its label: its scope, the figure it reports over the
+    models it holds on (first seed; claim 4: the k from which the period stays within), and for a
+    comparison of walks with runs by several measures the gap it measured (:func:`_gaps`)."""
     notes = [c.scope] if c.scope else []
+    if matrix is not None:
+        notes.append(_gaps(matrix, c, version))
     if c.scope and claims.FPS_LABEL in c.changed_by:
         notes.append(f"its conclusion changes at {claims.FPS_LABEL}")
     tested = {s: (v, k) for s, (v, verdict, k) in c.reported.items() if verdict != claims.NOT_TESTABLE}
@@ -123,7 +146,7 @@ def _table(matrix, found, version: str) -> str:
     n = len(matrix.seeds)
     rows = []
     for c in found:
-        note = _note(c)
+        note = _note(c, matrix, version)
         objections = _objections(c.claim, version)
         if objections:
             note = f"disputed: {', '.join(objections)}" + ("" if note == "-" else f"; {note}")

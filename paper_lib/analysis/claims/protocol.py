@@ -714,10 +714,10 @@ def amendments(version: str) -> tuple[Amendment, ...]:
     return tuple(out)
 
 
-#: The versions whose verdicts state their margins, and the one judged again under its
-#: perturbations (the current one: a version's perturbed verdicts are computed while it is current).
+#: The versions whose verdicts state their margins and are judged again under their
+#: perturbations (each on the same refits), so that each one's conclusions read as it published them.
 MARGINS = ("v3", "v4", "v5")
-ROBUSTNESS = ("v5",)
+ROBUSTNESS = ("v3", "v4", "v5")
 
 
 def headline(number: str, version: str = CURRENT) -> str:

@@ -63,7 +63,8 @@ class Judgement:
     diagnostics (claim 2a at 30 fps), ``sweep`` the model at every k to 40 (claims 4 and 5 of
     v1 and v2), ``elbow`` the cost curve's elbow strength (ks, E) (claim 1a), ``warnings`` the
     model's own diagnostics, ``values[version][claim][k name]`` what a claim judged across
-    models reads of this one, ``perturbed[claim][k name]`` the current version's verdicts with
+    models reads of this one, ``perturbed[version][claim][k name]`` the verdicts of each version
+    of :data:`~.protocol.ROBUSTNESS` with
     each threshold moved and the sweep's end shortened ({perturbation: verdict}), ``strides``
     how many of its own periods the training set holds (None without a period), ``seed`` the
     model's k-means seed."""
@@ -192,8 +193,8 @@ def _perturbed(version: str, claim: str, given: _Given, k) -> dict:
 def judge(model, kind: str | None, versions=None, perturb: bool = True) -> Judgement:
     """Every claim of ``versions`` (default: every version) that is judged per model, on one
     fitted model (one seed), at every k of :func:`judged_k`, as each version's protocol lists
-    them; a claim judged once (claim 1a: about the natural k itself) once; with ``perturb``, the
-    current version's again with each threshold moved and the sweep's end shortened. One sweep
+    them; a claim judged once (claim 1a: about the natural k itself) once; with ``perturb``, those
+    of :data:`~.protocol.ROBUSTNESS` again with each threshold moved and the sweep's end shortened. One sweep
     over k serves claims 4 and 5 of every version."""
     versions = tuple(VERSIONS) if versions is None else tuple(versions)
     ks = judged_k(model, kind)
@@ -210,11 +211,12 @@ def judge(model, kind: str | None, versions=None, perturb: bool = True) -> Judge
                 claims[version][r.claim] = {name: one for name in ks}
                 if perturb and version in ROBUSTNESS:
                     once = _perturbed(version, r.claim, given, None)
-                    perturbed[r.claim] = {name: once for name in ks}
+                    perturbed.setdefault(version, {})[r.claim] = {name: once for name in ks}
             else:
                 claims[version][r.claim] = {name: _judge_one(version, r.claim, given, k) for name, k in ks.items()}
                 if perturb and version in ROBUSTNESS:
-                    perturbed[r.claim] = {name: _perturbed(version, r.claim, given, k) for name, k in ks.items()}
+                    perturbed.setdefault(version, {})[r.claim] = {name: _perturbed(version, r.claim, given, k)
+                                                                  for name, k in ks.items()}
     diagnostics = ({DIAGNOSTIC: {name: _judge_one("v2", "2a", given, k, given.resampled) for name, k in ks.items()}}
                    if "v2" in versions else {})
     strides = None if model.data_period_frames_ is None else m.strides(model)
@@ -268,11 +270,13 @@ def judge_batches(batches, n_jobs=None, progress=None) -> list[list[list[Judgeme
     return out
 
 
-def robustness_batches(sets, version: str, seeds=SEEDS, **params) -> list[tuple]:
-    """The refits of the robustness check of ``version``, as :func:`judge_batches` batches:
-    with seeds 5-9 in place of ``seeds``, and on the data resampled to 60 fps with ``seeds``."""
-    return [(sets, ROBUSTNESS_SEEDS, (version,), False, params),
-            (sets, seeds, (version,), False, {**params, "fps": ROBUSTNESS_FPS})]
+def robustness_batches(sets, versions, seeds=SEEDS, **params) -> list[tuple]:
+    """The refits of the robustness check of ``versions`` (a version or several, judged on the
+    same refits), as :func:`judge_batches` batches: with seeds 5-9 in place of ``seeds``, and on
+    the data resampled to 60 fps with ``seeds``."""
+    versions = (versions,) if isinstance(versions, str) else tuple(versions)
+    return [(sets, ROBUSTNESS_SEEDS, versions, False, params),
+            (sets, seeds, versions, False, {**params, "fps": ROBUSTNESS_FPS})]
 
 
 def common(verdicts) -> str:
@@ -304,8 +308,8 @@ def perturbed_verdicts(judged, alt_seeds=None, resampled=None, version: str = CU
     for number, by_k in judged[0].claims[version].items():
         out[number] = {}
         for name in by_k:
-            got = {label: common(jd.perturbed[number][name][label] for jd in judged)
-                   for label in judged[0].perturbed.get(number, {}).get(name, {})}
+            got = {label: common(jd.perturbed[version][number][name][label] for jd in judged)
+                   for label in judged[0].perturbed.get(version, {}).get(number, {}).get(name, {})}
             for label, other in ((SEEDS_LABEL, alt_seeds), (FPS_LABEL, resampled)):
                 if other:
                     got[label] = common(jd.claims[version][number][name].verdict for jd in other)

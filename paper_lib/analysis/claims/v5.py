@@ -13,8 +13,8 @@ from ... import paper
 from . import measures as m
 from . import protocol
 from .core import Finding, Test, inherit, rounded, verdict, verdict_of
-from .protocol import (DEFORMITY_VARIANCE, FAILS, HOLDS, PARTLY, PATCH_VARIANCE, REDUCTION, SEEDS, THRESHOLD_FACTORS,
-                       Amendment, Concluding, Rule)
+from .protocol import (FOUND, LATER_ERRATA, OBJECTIONS, DEFORMITY_VARIANCE, FAILS, HOLDS, PARTLY, PATCH_VARIANCE, REDUCTION, SEEDS, THRESHOLD_FACTORS,
+                       Amendment, Concluding, Erratum, Objection, Rule)
 from .v4 import (CONCLUSION_RULE_V4, FRAGILE_AT, PERTURBATIONS_V4, PROTOCOL_V4, SEED_SUPERMAJORITY, SLIGHT,
                  STRONGEST_ELBOW, _compare, _shortening_figures)
 
@@ -181,6 +181,42 @@ def projection(model, *, reduction=REDUCTION) -> Finding:
                     f"{FROM_SKELETON}, projected": rounded(s.skeleton_error(True), 6)}, (blend,),
                    ((FROM_BLEND, verdicts[0]), (FROM_SKELETON, verdicts[1])))
 
+
+# --- found after v5 was put in force ---------------------------------------------------------------
+# (the text above stays as committed; these say what it got wrong, and what a later version should take up)
+
+FOUND["v5"] = ("2026-12-25, a second independent referee, of v5, reading the files, the git history and notebook "
+               "08's outputs after v5 was put in force, and recomputing the verdict matrix")
+
+LATER_ERRATA.append(
+    Erratum("v5", "CONCLUSION_RULE_V5", "over the models v4 judges (v4's rule, quoted whole)",
+            "v5's rule applies to the models v5 judges, the same sets as v4's"))
+
+OBJECTIONS["v5"] = (
+    Objection(("7b",), "A2 keeps two of v4's measures and drops two that were known to disagree with them: against "
+              "the captured frames' blend the per-bone deviation falls under projection on the 3 runs (-7% to -19%) "
+              "and rises on the walks (+11% to +44%), and v4's measure by that baseline held on the 3 runs on every "
+              "seed; the signed cut removes 81-96% of the mean shortening on 8 of 8. The reason given (E8, 'adds "
+              "nothing') is about 7a's sign test, not 7b; with every defensible measure, 7b depends on the measure",
+              "judge 7b by every defensible measure (both baselines, the signed cut, the skeleton)"),
+    Objection(("7b",), "the deviation from the skeleton can hardly pass: the interpolated frames are already nearer "
+              "the skeleton (0.93-1.59%) than the PDM's own captured frames (1.03-2.09%); the shortening is 4-15% of "
+              "what the measure counts, so removing all of it would cut the measure by 2.4-8.5%, under 5% on 4 of 8",
+              "judge projection on what interpolation added, not on the PDM's own error"),
+    Objection(("7a",), "the 95th-percentile measure cannot disagree with the mean: the ratio is 0.03-0.18 at the 95th "
+              "percentile and 0.09-0.24 even at the largest; v4's O1 point, the largest shortening against the PDM's "
+              "mean bending (1.0-2.0 x), is reframed rather than tested, and PERCENTILE is not perturbed",
+              "test the worst frames against the typical bending, as a measure of its own"),
+    Objection(("1b",), "the tolerance grid was chosen knowing that 0.2% and 0.5% come out partly (FIXED_V5 says so); "
+              "and 'depends on the measure' does not say that no tolerance reproduces, 4 of 6 do not, and the two "
+              "partly ones rest on at most 1.3 clusters against the paper's 5",
+              "state the gap beside the label",
+              answered="reporting: the conclusion states, beside 1b, that no measure reproduces it and the walks' "
+                       "mean k minus the runs' over the measures and seeds, against the paper's +5"),
+    Objection(("1a", "1b"), "the models a measure rests on are counted on the first seed only, and the wording "
+              "'does not reproduce on 0 of 8 models' reads backwards",
+              "say what is counted", answered="reporting: 'holds or partly holds on N of M models, first seed'"),
+)
 
 __all__ = ["AMENDMENTS_V5", "COMMON_TOLERANCES_V5", "CONCLUSION_RULE_V5", "FIXED_V5", "FROM_BLEND", "FROM_SKELETON",
            "MEAN", "PEAK", "PERCENTILE", "PROTOCOL_V5", "RESPONSE_V5", "deformity", "projection", "tolerance_name",
