@@ -35,8 +35,8 @@ def test_the_registration_supplies_the_id_and_the_statement():
 
 
 def test_the_flat_names_are_the_current_versions_verdicts():
-    assert CURRENT == "v5"
-    assert claims.verdict_of("5b", CURRENT).written is v3.period_multiples.__wrapped__  # v4 and v5 inherit v3's
+    assert CURRENT == list(claims.VERSIONS)[-1]
+    assert claims.verdict_of("5b", CURRENT).written is v3.period_multiples.__wrapped__  # later versions inherit v3's
     assert claims.period_multiples is claims.verdict_of("5b", CURRENT).judge
     assert claims.natural_number is claims.verdict_of("1a", CURRENT).judge
     assert claims.verdict_of("1a", "v3").written is claims.verdict_of("1a", "v2").written  # v3 inherits v2's
