@@ -18,7 +18,7 @@ The flat names here are the current version's verdicts (``claims.period_multiple
 ``claims.verdict_of("5b", "v1").judge``.
 """
 
-from . import v1, v2, v3, v4, v5, v6  # noqa: F401  (registers every version's verdicts)
+from . import v1, v2, v3, v4, v5, v6, v7  # noqa: F401  (registers every version's verdicts)
 from . import protocol
 from .core import (Claim, Finding, REGISTRY, Test, across_models, combine, not_testable, per_model, rounded, rule,
                    scaled, successors, thresholds_of, verdict_of)

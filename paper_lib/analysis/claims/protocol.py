@@ -716,7 +716,7 @@ def amendments(version: str) -> tuple[Amendment, ...]:
 
 #: The versions whose verdicts state their margins and are judged again under their
 #: perturbations (each on the same refits), so that each one's conclusions read as it published them.
-MARGINS = ("v3", "v4", "v5", "v6")
+MARGINS = ("v3", "v4", "v5", "v6", "v7")
 ROBUSTNESS = ("v3", "v4", "v5", "v6")
 
 

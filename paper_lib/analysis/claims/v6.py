@@ -11,7 +11,8 @@ from __future__ import annotations
 from . import measures as m
 from . import protocol
 from .core import Finding, Test, inherit, rounded, verdict
-from .protocol import FAILS, HOLDS, REDUCTION, THRESHOLD_FACTORS, Amendment, Concluding, Rule
+from .protocol import (FOUND, LATER_ERRATA, OBJECTIONS, FAILS, HOLDS, REDUCTION, THRESHOLD_FACTORS, Amendment,
+                       Concluding, Erratum, Objection, Rule)
 from .v4 import FRAGILE_AT, PERTURBATIONS_V4, SEED_SUPERMAJORITY, SLIGHT, _shortening_figures
 from .v5 import CONCLUSION_RULE_V5, FROM_BLEND, MEAN, PEAK, PERCENTILE, PROTOCOL_V5, _slight
 
@@ -110,6 +111,45 @@ def projection(model, *, reduction=REDUCTION) -> Finding:
                    f"{after:+.3%}; patches keeping {s.local_modes:.1f} of {s.n_modes} modes", by_measure[0][1],
                    _shortening_figures(s, model), (tests[FROM_BLEND],), by_measure)
 
+
+# --- found after v6 was put in force ---------------------------------------------------------------
+# (the text above stays as committed; these say what it got wrong, and what a later version should take up)
+
+FOUND["v6"] = ("2026-12-25, a third independent referee, of v6, reading the files, the git history and notebook "
+               "08's outputs after v6 was put in force, and recomputing the verdict matrix")
+
+LATER_ERRATA.append(
+    Erratum("v6", "FIXED_V6", "largest partly on 8 of 8; v6 adds no threshold",
+            "partly on 8 of 8 on seeds 0, 1 and 4 only (one model holds on seeds 2 and 3); and comparing the largest "
+            "shortening with the mean bending is in effect a threshold 13-38 times stricter than SLIGHT on the mean "
+            "(the shortening's own largest is 13-38 x its mean); it omits v5's like-for-like figure (the largest "
+            "shortening 0.09-0.24 of the PDM's largest bending)"))
+
+OBJECTIONS["v6"] = (
+    Objection(("7a",), "the 'largest' measure fails by construction: it sets the largest shortening against the mean "
+              "bending, a test the PDM's own captured frames fail 8-15 times over (their largest bending is 8.3-15.6 "
+              "x their mean); like for like the worst shortening is 0.09-0.24 of the PDM's worst bending. So 7a's "
+              "'depends on the measure' rests on a measure no frame of the model could pass",
+              "drop it, as v6 dropped 7b's deviation from the skeleton for the same reason, or compare like with like"),
+    Objection(("7b",), "the signed cut, which v5 accepted passes any movement of the bones that averages out, is "
+              "restored without answering that; after projection the mean shortening keeps -0.19 to +0.11 of its "
+              "size, its sign reversed on 4 of 8, while the per-bone deviation rises on 8 of 8 from the key frames' "
+              "blend (+6% to +114%) and on the 5 walks from the captured frames' (+12% to +43%)",
+              "rebut the objection or drop the measure",
+              answered="rejected: the signed cut reads 'reduced' as the paper's figure shows it, the mean shape of the "
+                       "bones; it is one defensible reading among three, kept so that the conclusion shows the answer "
+                       "turns on it; without it 7b still depends on the measure (does not reproduce by the key frames' "
+                       "blend, partly by the captured frames')"),
+    Objection(("7a", "7b"), "the response table says 'none' moved for O1 and O3 although 7a's and 7b's conclusions "
+              "moved: the column counts cell moves only", "say so",
+              answered="reporting: the column is headed as the cell moves, and the conclusion moves are a table of "
+                       "their own"),
+    Objection(("1a", "1b", "7a"), "'depends on the measure: 4' in the lead hides that 1a and 1b do not reproduce by "
+              "most measures (1a's kneedle 'partly' rests on 07_01 alone; 1b's two 'partly' tolerances on walks "
+              "exceeding runs by +0.0 to +1.3 clusters against the paper's +5); and 7a's model counts are 8 of 8 by "
+              "construction (its 'does not hold' cannot occur)", "name in the lead what each such claim spans",
+              answered="reporting: the lead names the conclusions each claim that depends on the measure spans"),
+)
 
 __all__ = ["AMENDMENTS_V6", "CONCLUSION_RULE_V6", "FIXED_V6", "FROM_CAPTURED", "LARGEST", "PROTOCOL_V6", "RESPONSE_V6",
            "SIGNED_CUT", "deformity", "projection"]
