@@ -672,8 +672,8 @@ WRITTEN = {"v1": PROTOCOL_V1, "v2": PROTOCOL_V2, "v3": PROTOCOL_V3}
 #: The versions in force, judged on the captures, and the current one: the version the command
 #: line and the notebooks' headlines judge by (the flat names of :mod:`paper_lib.analysis.claims`
 #: are its verdicts). A version is written, and committed, before it is in force.
-IN_FORCE = ("v1", "v2", "v3", "v4", "v5", "v6")
-CURRENT = "v6"
+IN_FORCE = ("v1", "v2", "v3", "v4", "v5", "v6", "v7")
+CURRENT = "v7"
 VERSIONS = {v: WRITTEN[v] for v in IN_FORCE if v in WRITTEN}
 #: The amendments that made each version from the one before.
 AMENDED = {"v2": AMENDMENTS, "v3": AMENDMENTS_V3}
@@ -717,7 +717,7 @@ def amendments(version: str) -> tuple[Amendment, ...]:
 #: The versions whose verdicts state their margins and are judged again under their
 #: perturbations (each on the same refits), so that each one's conclusions read as it published them.
 MARGINS = ("v3", "v4", "v5", "v6", "v7")
-ROBUSTNESS = ("v3", "v4", "v5", "v6")
+ROBUSTNESS = ("v3", "v4", "v5", "v6", "v7")
 
 
 def headline(number: str, version: str = CURRENT) -> str:
