@@ -109,4 +109,4 @@ def test_each_measure_shows_the_models_it_rests_on():
     assert got.label == v4.DEPENDS_ON_MEASURE and got.measure_models == {v5.MEAN: (0, 2), v5.PEAK: (1, 2)}
     from paper_lib.present.conclusion import _reads
 
-    assert "partly reproduces (holds or partly holds on 1 of 2 models, first seed)" in _reads(got)
+    assert _reads(got) == "depends on the measure: partly reproduces by 95th percentile; does not reproduce by mean"

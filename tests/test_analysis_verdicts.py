@@ -166,9 +166,10 @@ def test_the_conclusion_names_each_claim_under_its_label_with_its_robustness():
     refits = {s: (j, j) for s, j in judged.items()}
     m = v3_matrix(judged, {"w": "walk", "r": "run"}, {"w": ("w",), "r": ("r",)}, refits)
     text = conclusion.conclusion(m, "v3")
-    lead, bullets = text.split("\n\n")[:2]
+    lead = text.split("\n\n")[0]
+    bullets = conclusion.conclusion_in_words(m, "v3").split("\n\n")[0]
     assert "on 2 models" in lead and "1 walks, 1 runs" in lead and "2 of 2 show no elbow" in lead
-    assert "does not reproduce: 2 (1 disputed)" in lead  # 1a and 7a fail on every seed; O1 bears on 7a
+    assert "**does not reproduce** 2: 1a, 7a (disputed)" in lead  # both fail on every seed; O1 bears on 7a
     reproduces = next(b for b in bullets.splitlines() if b.startswith("* **Reproduces**"))
     assert "4 (" in reproduces and "changed by tolerance x0.8" in reproduces  # 1 of 2 holds under it: partly
     assert "7a (" in next(b for b in bullets.splitlines() if b.startswith("* **Does not reproduce**"))
@@ -180,7 +181,7 @@ def test_the_conclusion_names_each_claim_under_its_label_with_its_robustness():
     assert "| 0, 0, 0 of 2 |" in details  # on each seed, the models it holds on: what the rule reads
     disputed = [f"O{i}" for i, o in enumerate(claims.protocol.OBJECTIONS["v3"], 1) if "7a" in o.claims and not o.answered]
     assert disputed and f"disputed: {', '.join(disputed)}" in bullets and seven.endswith(f"| disputed: {', '.join(disputed)} |")
-    assert "**Disputed.**" in text
+    assert "**Disputed.**" in conclusion.conclusion_in_words(m, "v3")
 
 
 def test_each_conclusion_names_the_model_nearest_its_threshold():

@@ -86,11 +86,9 @@ def _reads(c) -> str:
     if c.label == FRAGILE_CONCLUSION:
         return f"fragile (at the stated thresholds: {c.words.get(c.stated, c.stated)})"
     if c.label == DEPENDS_ON_MEASURE:
-        return "depends on the measure (" + "; ".join(
-            f"{m}: {c.words.get(v, v)}" + (f" (holds or partly holds on {c.measure_models[m][0]} of "
-                                           f"{c.measure_models[m][1]} models, first seed)"
-                                           if m in c.measure_models and c.measure_models[m][1] > 1 else "")
-            for m, v in c.by_measure.items()) + ")"
+        return "depends on the measure: " + "; ".join(
+            f"{c.words.get(v, v)} by {', '.join(m for m, x in c.by_measure.items() if x == v)}"
+            for v in ORDER if v in c.by_measure.values())
     if c.label == UNSTABLE and len(c.spans) > 1:
         return f"unstable (its seeds and perturbations span {', '.join(c.words.get(x, x) for x in c.spans)})"
     return c.reads
@@ -161,24 +159,42 @@ def details_table(matrix, version: str = claims.CURRENT) -> str:
     model whose deciding test is nearest its threshold with its relative margin (negative: on the
     failing side)."""
     rows = [(c.claim, K_WORDS[c.k_name], ", ".join(c.per_seed), _holds_per_seed(c), _counts(c),
-             "; ".join(f"{m}: {v}" for m, v in c.by_measure.items()) or "one measure", _edge(c))
+             "; ".join(f"{m}: {v}" + (f" (holds or partly holds on {c.measure_models[m][0]} of "
+                                     f"{c.measure_models[m][1]} models, first seed)"
+                                     if c.measure_models.get(m, (0, 0))[1] > 1 else "")
+                       for m, v in c.by_measure.items()) or "one measure", _edge(c))
             for c in matrix.conclusions(version)]
     return table(rows, ("claim", "at", f"per seed ({matrix.seeds[0]}-{matrix.seeds[-1]})", "holds on, per seed",
                         "verdicts over the models (stable over the seeds)", "by measure",
                         "nearest its threshold (relative margin)"))
 
 
-def conclusion(matrix, version: str = claims.CURRENT) -> str:
-    """The conclusion as Markdown: a lead paragraph, one bullet per conclusion label naming its
-    claims with their robustness (the reasons beside "not testable here"), then
-    :func:`conclusion_table` (:func:`details_table` has the working)."""
-    found = matrix.conclusions(version)
-    sets = matrix.headline_sets(version)
-    walks = sum(matrix.kinds[s] == "walk" for s in sets)
+def _labels(found) -> dict:
+    """{label as read: its conclusions}, in the rule's order."""
     rank = {label: i for i, label in enumerate(ORDER)}
     labels = sorted({c.reads for c in found}, key=lambda r: (min(rank[c.label] for c in found if c.reads == r), r))
-    by = {label: [c for c in found if c.reads == label] for label in labels}
-    seeds = f"{matrix.seeds[0]}-{matrix.seeds[-1]}"
+    return {label: [c for c in found if c.reads == label] for label in labels}
+
+
+def _spanned(c) -> str:
+    """What a conclusion that depends on the measure, or is unstable, spans ("does not reproduce
+    or partly reproduces")."""
+    spans = (list(dict.fromkeys(c.by_measure.values())) if c.label == DEPENDS_ON_MEASURE else list(c.spans))
+    spans = [x for x in ORDER if x in spans and x != NOT_TESTABLE_HERE]  # a measure that cannot test it is left out
+    return " or ".join(c.words.get(x, x) for x in spans)
+
+
+def _lead(matrix, found, version: str) -> str:
+    """One paragraph: what was judged, and each label with the claims it names (what a claim that
+    depends on the measure, or is unstable, spans beside it), then what the cost curves show."""
+    sets = matrix.headline_sets(version)
+    walks = sum(matrix.kinds[s] == "walk" for s in sets)
+    by = _labels(found)
+
+    def named(c):
+        spans = _spanned(c) if c.label in (DEPENDS_ON_MEASURE, UNSTABLE) else ""
+        return c.claim + (f" ({spans})" if spans else "") + (" (disputed)" if _objections(c.claim, version) else "")
+
     elbow = matrix.tally("1a", "natural_k", version)
     knees = [f for s in sets for f in [matrix.judged[s][0].claim("1a", "natural_k", version).figures]
              if f.get("kneedle knee") is not None]
@@ -191,19 +207,35 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
     else:
         scale = (f"The paper's k is a choice these cost curves do not single out: {elbow['does not hold']} of "
                  f"{elbow['tested']} show no elbow at all (claim 1a).")
-    lead = (f"Judged by protocol {version} on {len(sets)} models of the CMU captures ({walks} walks, "
-            f"{len(sets) - walks} runs), k-means seeds {seeds}, each claim at the k the paper states it for "
-            f"({', '.join(f'{kind} {k}' for kind, k in paper.CLUSTERS.items())}), {len(found)} claims: "
-            + "; ".join(f"{label}: {len(by[label])}" + (f" ({n} disputed)" if (n := _n_disputed(by[label], version))
-                                                          else "") for label in labels if by[label]) + ". " + scale)
+    return (f"Judged by protocol {version} on {len(sets)} models of the CMU captures ({walks} walks, "
+            f"{len(sets) - walks} runs), k-means seeds {matrix.seeds[0]}-{matrix.seeds[-1]}, each claim at the k the "
+            f"paper states it for ({', '.join(f'{kind} {k}' for kind, k in paper.CLUSTERS.items())}), {len(found)} "
+            "claims: " + "; ".join(f"**{label}** {len(cs)}: {', '.join(named(c) for c in cs)}"
+                                   for label, cs in by.items()) + ". " + scale)
+
+
+def conclusion(matrix, version: str = claims.CURRENT) -> str:
+    """The conclusion at a glance, as Markdown: the lead paragraph (each label with its claims),
+    then :func:`conclusion_table`; :func:`conclusion_in_words` has each claim's robustness, the
+    rule and the open objections, :func:`details_table` the working."""
+    found = matrix.conclusions(version)
+    return f"{_lead(matrix, found, version)}\n\n{_table(matrix, found, version)}"
+
+
+def conclusion_in_words(matrix, version: str = claims.CURRENT) -> str:
+    """One bullet per conclusion label naming its claims with their robustness (the reasons
+    beside "not testable here"), how many are robust to every perturbation, the rule, and the
+    open objections."""
+    found = matrix.conclusions(version)
+    by = _labels(found)
     words = {REPRODUCES: "**Reproduces**", PARTLY_REPRODUCES: "**Partly reproduces**",
              DOES_NOT_REPRODUCE: "**Does not reproduce**", UNSTABLE: "**Unstable across seeds**",
              NOT_TESTABLE_HERE: "**Not testable on these data**", DEPENDS_ON_MEASURE: "**Depends on the measure**",
              FRAGILE_CONCLUSION: "**Fragile**"}
     bullets = []
-    for label in labels:
+    for label, cs in by.items():
         items = []
-        for c in by[label]:
+        for c in cs:
             why = f": {_why_not(matrix, c, version)}" if c.label == NOT_TESTABLE_HERE else ""
             disputed = _objections(c.claim, version)
             stated = (f"; {_reads(c)}" if c.label in (DEPENDS_ON_MEASURE, FRAGILE_CONCLUSION) else
@@ -217,12 +249,10 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
     objections = [(i, o) for i, o in enumerate(OBJECTIONS.get(version, ()), 1) if not o.answered]
     disputed = ("" if not objections else
                 f"**Disputed.** Open objections to {version}, found {FOUND.get(version, ERRATA_FOUND)}, answered by no "
-                "amendment yet "
-                "(each claim's conclusion stands as the rule gives it): "
+                "amendment yet (each claim's conclusion stands as the rule gives it): "
                 + "; ".join(f"O{i} ({', '.join(o.claims)}): {o.found}" for i, o in objections) + ".")
     return "\n\n".join(part for part in [
-        lead, "\n".join(bullets),
+        "\n".join(bullets),
         f"{len(robust)} of {len(found)} conclusions are robust to every perturbation "
         f"({'; '.join(rule.perturbations)})" + (f", {disputed_robust} of them disputed" if disputed_robust else "")
-        + f". The rule, fixed on {rule.fixed} before any {version} verdict: {rule.text}.", disputed,
-        _table(matrix, found, version)] if part)
+        + f". The rule, fixed on {rule.fixed} before any {version} verdict: {rule.text}.", disputed] if part)

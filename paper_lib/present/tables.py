@@ -226,7 +226,7 @@ def response_table(matrix, earlier: str = "v3", later: str = CURRENT) -> str:
             moved = f"{len(hits)} ({gone} into not testable)" if hits else "none"
         rows.append((point, found, does, ", ".join(amendments) or "-", moved))
     return table(rows, ("point", "the review found", f"what {later} does", "amendments",
-                        f"moves from {earlier} on the claims they bear on"))
+                        f"cells moved from {earlier} on the claims they bear on (the conclusions' moves: their own table)"))
 
 
 def _next(version: str) -> str:
