@@ -169,7 +169,9 @@ def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
     """Every page of a built site in Chromium. Returns per page its console errors, failed
     requests, requests to any other host, unloaded images, the lines of its text that are a
     Markdown table left unrendered (:func:`raw_table_lines`), its output boxes wider than their
-    box (:data:`WIDE_OUTPUTS`) and any widget shown as its text (:data:`WIDGET_REPR`); per 3D
+    box (:data:`WIDE_OUTPUTS`) and any widget shown as its text (:data:`WIDGET_REPR`); on the
+    landing page, where its first figure is and its tables wider than their column at a
+    desktop's width and at a phone's (:data:`WIDE_TABLES`); per 3D
     viewer the standard deviation of its canvas's pixels; and where the two screenshots went."""
     from playwright.sync_api import sync_playwright
 
@@ -186,7 +188,7 @@ def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
             try:
                 # One tab for every page, as a reader clicks through: a new tab per page costs
                 # more than loading the page.
-                page = browser.new_page(viewport={"width": 1300, "height": 900})
+                page = browser.new_page(viewport=DESKTOP)
                 page.set_default_timeout(timeout * 1000)
                 page.on("console", lambda m: got["console"].append(m.text) if m.type == "error" else None)
                 page.on("pageerror", lambda e: got["console"].append(str(e)))
@@ -217,7 +219,11 @@ def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
                             "img", "imgs => imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src)")
                         if name == "index.html":
                             got["late figure"] = late_figure(page)
+                            got["wide tables"] = page.eval_on_selector_all("table", WIDE_TABLES)
                             page.screenshot(path=str(screenshots / SCREENSHOTS["landing"]))
+                            page.set_viewport_size(PHONE)
+                            got["wide tables on a phone"] = page.eval_on_selector_all("table", WIDE_TABLES)
+                            page.set_viewport_size(DESKTOP)
             finally:
                 browser.close()
     finally:
@@ -252,6 +258,12 @@ WIDGET_REPR = re.compile(r"\b(?:VBox|HBox|Box|Dropdown|IntSlider|FloatSlider|Out
 #: The output boxes of a notebook page whose content is wider than the box (a printed line or a
 #: table running past its edge): their width, and the content's, in CSS pixels.
 WIDE_OUTPUTS = "boxes => boxes.filter(b => b.scrollWidth > b.clientWidth + 1).map(b => [b.clientWidth, b.scrollWidth])"
+
+#: The widths a reader sees the site at: a desktop window, and a phone.
+DESKTOP, PHONE = {"width": 1300, "height": 900}, {"width": 390, "height": 844}
+#: The tables wider than the column they stand in (their page's article): [(table, column)].
+WIDE_TABLES = ("tables => tables.map(t => [Math.round(t.getBoundingClientRect().width), "
+               "(t.closest('article') || document.body).clientWidth]).filter(([t, c]) => t > c + 1)")
 
 #: The landing page's first figure: within this many CSS pixels of the top at the test's width,
 #: with fewer than this many words before it.

@@ -164,3 +164,21 @@ def test_a_landing_page_whose_figure_comes_late_is_found(tmp_path):
                                            'R0lGODlhAQABAAAAACw=" width="10" height="10"></article></body></html>')
     assert browser.visit_site(late, tmp_path / "s1")["pages"]["index.html"]["late figure"] == [(pytest.approx(0, abs=2000), 400)]
     assert browser.visit_site(early, tmp_path / "s2")["pages"]["index.html"]["late figure"] == []
+
+
+def test_a_landing_table_wider_than_its_column_is_found_at_each_width(tmp_path):
+    why = browser.missing()
+    if why:
+        pytest.skip(why)
+    cells = "".join(f"<td>{'x' * 20}</td>" for _ in range(12))  # a word that cannot wrap
+    table = f"<table><thead><tr>{'<th>column</th>' * 12}</tr></thead><tbody><tr>{cells}</tr></tbody></table>"
+    wide, fine = tmp_path / "wide", tmp_path / "fine"
+    for folder, body in ((wide, table), (fine, "<table><tr><td>a</td><td>b</td></tr></table>")):
+        folder.mkdir()
+        (folder / "index.html").write_text(f'<html><body><article style="max-width: 740px"><img src="data:image/gif;'
+                                           f'base64,R0lGODlhAQABAAAAACw=" width="10" height="10">{body}</article>'
+                                           '</body></html>')
+    got = browser.visit_site(wide, tmp_path / "s1")["pages"]["index.html"]
+    assert got["wide tables"] and got["wide tables on a phone"]  # twelve columns fit neither
+    got = browser.visit_site(fine, tmp_path / "s2")["pages"]["index.html"]
+    assert got["wide tables"] == [] and got["wide tables on a phone"] == []
