@@ -105,6 +105,8 @@ class Conclusion:
     #: measure the models it rests on on the first seed, {measure: (holds or partly, tested)}
     spans: tuple = ()
     measure_models: dict = field(default_factory=dict)
+    #: the fixed conditions (tests with no tolerance) its verdicts met on every model and seed
+    always_met: tuple = ()
 
     @property
     def reads(self) -> str:
@@ -263,6 +265,14 @@ class Matrix:
                for s in self.headline_sets(version)]
         return sum(v in (claims.HOLDS, claims.PARTLY) for v in got), sum(v != claims.NOT_TESTABLE for v in got)
 
+    def _always_met(self, claim: str, version: str, k_name: str) -> tuple[str, ...]:
+        """The fixed conditions of a per-model claim met wherever it was tested, on every seed."""
+        tested = [c for s in self.headline_sets(version) for jd in self.judged[s]
+                  for c in [jd.claims[version][claim][k_name]] if c.verdict != claims.NOT_TESTABLE]
+        fixed = {(t.measure, t.sense, t.threshold) for c in tested for t in c.tests if t.fixed}
+        return tuple(sorted(f"{m} {sense} {threshold:g}" for m, sense, threshold in fixed if all(
+            t.passes for c in tested for t in c.tests if t.fixed and t.measure == m)))
+
     def conclusions(self, version: str = claims.CURRENT) -> tuple[Conclusion, ...]:
         """Every claim's conclusion at its headline k, in the protocol's order, by the version's
         rule (:data:`~paper_lib.analysis.claims.protocol.CONCLUDING`): over the seeds, over the
@@ -344,9 +354,11 @@ class Matrix:
                 spans = tuple(c for c in claims.CONCLUSIONS if c in seen)
             measure_models = {} if not (rule and rule.unstable_first) else {
                 n: self._measure_models(r.claim, version, name, n) for n in measures}
+            always_met = () if r.claim in cross else self._always_met(r.claim, version, name)
             rows.append(Conclusion(r.claim, r.paper, name, label, agreeing, per_seed, holds, counts,
                                    None if version not in self.perturbed and not changed else not changed, changed, edge,
-                                   stated, by_measure, dict(r.words), r.scope, reported, spans, measure_models))
+                                   stated, by_measure, dict(r.words), r.scope, reported, spans, measure_models,
+                                   always_met))
         return tuple(rows)
 
     def moves(self, earlier: str, later: str) -> list[Move]:

@@ -86,8 +86,12 @@ def _reads(c) -> str:
     if c.label == FRAGILE_CONCLUSION:
         return f"fragile (at the stated thresholds: {c.words.get(c.stated, c.stated)})"
     if c.label == DEPENDS_ON_MEASURE:
+        def rests(m):
+            held, tested = c.measure_models.get(m, (0, 0))
+            return f" (holds or partly on {held} of {tested} models)" if tested > 1 else ""
+
         return "depends on the measure: " + "; ".join(
-            f"{c.words.get(v, v)} by {', '.join(m for m, x in c.by_measure.items() if x == v)}"
+            f"{c.words.get(v, v)} by {', '.join(m + rests(m) for m, x in c.by_measure.items() if x == v)}"
             for v in ORDER if v in c.by_measure.values())
     if c.label == UNSTABLE and len(c.spans) > 1:
         return f"unstable (its seeds and perturbations span {', '.join(c.words.get(x, x) for x in c.spans)})"
@@ -116,6 +120,10 @@ def _note(c, matrix=None, version: str = claims.CURRENT) -> str:
     models it holds on (first seed; claim 4: the k from which the period stays within), and for a
     comparison of walks with runs by several measures the gap it measured (:func:`_gaps`)."""
     notes = [c.scope] if c.scope else []
+    if c.holds_per_seed:
+        notes.append(f"holds on {_holds_per_seed(c)} models (seeds {matrix.seeds[0]}-{matrix.seeds[-1]})"
+                     if matrix is not None else "")
+    notes += [f"always met, so not tested: {m}" for m in c.always_met]
     if matrix is not None:
         notes.append(_gaps(matrix, c, version))
     if c.scope and claims.FPS_LABEL in c.changed_by:
@@ -207,10 +215,12 @@ def _lead(matrix, found, version: str) -> str:
     else:
         scale = (f"The paper's k is a choice these cost curves do not single out: {elbow['does not hold']} of "
                  f"{elbow['tested']} show no elbow at all (claim 1a).")
+    once = [r.claim for r in claims.WRITTEN[version] if r.once]
     return (f"Judged by protocol {version} on {len(sets)} models of the CMU captures ({walks} walks, "
             f"{len(sets) - walks} runs), k-means seeds {matrix.seeds[0]}-{matrix.seeds[-1]}, each claim at the k the "
-            f"paper states it for ({', '.join(f'{kind} {k}' for kind, k in paper.CLUSTERS.items())}), {len(found)} "
-            "claims: " + "; ".join(f"**{label}** {len(cs)}: {', '.join(named(c) for c in cs)}"
+            f"paper states it for ({', '.join(f'{kind} {k}' for kind, k in paper.CLUSTERS.items())}"
+            + (f"; {' and '.join(once)}, about the natural number itself, once per model" if once else "")
+            + f"), {len(found)} claims: " + "; ".join(f"**{label}** {len(cs)}: {', '.join(named(c) for c in cs)}"
                                    for label, cs in by.items()) + ". " + scale)
 
 

@@ -307,7 +307,7 @@ def conclusion_moves_table(matrix, earlier: str, later: str = CURRENT) -> str:
         causes = []
         if old.per_seed != c.per_seed:
             causes.append(("its verdicts", [i for i, a in amended if c.claim in a.claims and a.moves_cells]))
-        if c.label == DEPENDS_ON_MEASURE:
+        if DEPENDS_ON_MEASURE in (c.label, old.label) or (old.by_measure != c.by_measure and c.by_measure):
             causes.append(("its measures", [i for i, a in amended if c.claim in a.claims and a.moves_cells]))
         elif over_seeds(c.per_seed)[0] != c.label:
             causes.append(("the conclusion rule", [i for i, a in amended if "conclusion" in a.claims]))

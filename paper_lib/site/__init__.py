@@ -126,6 +126,41 @@ def for_the_site(notebook: dict, filename: str) -> dict:
     return nb
 
 
+#: A notebook whose metadata says ``"paper_lib": {"site_split": [heading, ...]}`` shows on the
+#: site as several pages, a new one at each Markdown cell that starts with one of the headings
+#: ("## ", "### Version "): one long page per notebook is more than a reader scrolls.
+SPLIT = "site_split"
+
+
+def site_pages(notebook: dict, filename: str) -> list[tuple[str, dict]]:
+    """The pages a notebook shows as on the site: [(file name, notebook)], itself alone unless
+    its metadata names headings to split at (:data:`SPLIT`); then its first page up to the
+    second cell that starts with one (its title, set-up and first section), and one page per
+    such cell after it, each titled "<the notebook's title>, part i: <its heading>" and saying
+    which notebook it is part of."""
+    page = for_the_site(notebook, filename)
+    heads = tuple(notebook.get("metadata", {}).get("paper_lib", {}).get(SPLIT, ()))
+    if not heads:
+        return [(filename, page)]
+    cells = page["cells"]
+    starts = [i for i, c in enumerate(cells) if c["cell_type"] == "markdown" and "".join(c["source"]).startswith(heads)]
+    cuts = [0] + starts[1:] + [len(cells)]
+    title = "".join(cells[0]["source"]).splitlines()[0].lstrip("# ").strip()
+    stem = filename.removesuffix(".ipynb")
+    out = []
+    for n, (a, b) in enumerate(zip(cuts, cuts[1:])):
+        part = json.loads(json.dumps({**page, "cells": cells[a:b]}))
+        if n:
+            first = "".join(part["cells"][0]["source"]).split("\n", 1)
+            heading = first[0].lstrip("# ").strip()
+            part["cells"][0]["source"] = f"# {title}, part {n + 1}: {heading}\n" + (first[1] if len(first) > 1 else "")
+            part["cells"].insert(1, {"cell_type": "markdown", "id": f"paper-lib-part-{n}", "metadata": {}, "source": (
+                f"Part {n + 1} of {len(cuts) - 1} of [{title}]({filename.replace('.ipynb', '')}.ipynb) as the site shows "
+                f"it; {{download}}`the notebook whole ({filename}) <{DOWNLOADS}/{filename}>`.")})
+        out.append((filename if not n else f"{stem}_part{n + 1:02d}.ipynb", part))
+    return out
+
+
 def _stage(stage: Path, viewers: bool):
     import yaml
 
@@ -142,7 +177,8 @@ def _stage(stage: Path, viewers: bool):
     (stage / "notebooks" / DOWNLOADS).mkdir()
     for path in sorted((stage / "notebooks").glob("*.ipynb")):
         shutil.copy2(path, stage / "notebooks" / DOWNLOADS / path.name)  # the download is the committed file
-        path.write_text(json.dumps(for_the_site(json.loads(path.read_text()), path.name), indent=1))
+        for name, page in site_pages(json.loads(path.read_text()), path.name):
+            (path.parent / name).write_text(json.dumps(page, indent=1))
     try:
         cff = yaml.safe_load((ROOT / "CITATION.cff").read_text())
     except yaml.YAMLError as exc:

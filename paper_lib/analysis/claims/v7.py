@@ -12,7 +12,7 @@ from __future__ import annotations
 from . import measures as m
 from . import protocol
 from .core import Finding, inherit, rounded, verdict
-from .protocol import THRESHOLD_FACTORS, Amendment, Concluding, Rule
+from .protocol import FOUND, LATER_ERRATA, OBJECTIONS, THRESHOLD_FACTORS, Amendment, Concluding, Erratum, Objection, Rule
 from .v4 import FRAGILE_AT, PERTURBATIONS_V4, SEED_SUPERMAJORITY, SLIGHT, _shortening_figures
 from .v5 import MEAN, PEAK, PERCENTILE, _slight
 from .v6 import CONCLUSION_RULE_V6, LARGEST, PROTOCOL_V6
@@ -79,5 +79,39 @@ def deformity(model, *, slight=SLIGHT) -> Finding:
                     "PDM's own bending, largest": rounded(worst, 6)},
                    mean_tests, ((MEAN, mean_v), (PEAK, peak_v), (LARGEST, largest_v)))
 
+
+# --- found after v7 was put in force ---------------------------------------------------------------
+# (the text above stays as committed; these say what it got wrong, and what a later version should take up)
+
+FOUND["v7"] = ("2026-12-25, a fourth independent referee, of v7 and the README's headline, reading the files, the "
+               "git history and notebook 08's outputs after v7 was put in force, and recomputing the verdict matrix")
+
+LATER_ERRATA.extend((
+    Erratum("v7", "FIXED_V7", "the largest shortening at 0.09-0.24 of the PDM's largest bending on every model",
+            "0.09-0.24 on the first seed; 0.082-0.240 over the five"),
+    Erratum("v7", "A1", "the old test could not tell a slight deformity from none",
+            "a zero shortening passes it too: what it could not tell was a slight deformity from one not slight"),
+))
+
+OBJECTIONS["v7"] = (
+    Objection(("1a", "1b"), "'depends on the measure' where the claim fails in substance: 1a's kneedle 'partly' rests "
+              "on 07_01 alone on every seed (a knee at k = 4 against its power law's 7, nothing near 25 or 30); 1b's "
+              "two 'partly' tolerances rest on the walks' mean k exceeding the runs' by +0.47 and +0.93 clusters, "
+              "against the paper's +5", "let a measure's 'partly' need more than one model, or a gap of some size; "
+              "as written, both read 'does not reproduce'"),
+    Objection(("7a",), "its 'does not hold' cannot occur (the shortening is positive on every bone and frame), so 7a "
+              "can only reproduce or partly reproduce: only 'slight' is tested", "say so beside the conclusion",
+              answered="reporting: the conclusion's 'rests on' names each condition met on every model and seed, "
+                       "so not tested"),
+    Objection(("7a",), "the moves from v6 to v7 credit nothing for 7a (depends on the measure -> reproduces)",
+              "credit its measures", answered="reporting: a move into or out of 'depends on the measure', or of "
+                                               "what the measures conclude, is credited to the claim's amendments"),
+    Objection(("1a", "3a", "7b"), "the README works as a tally, not an explanation: the models each measure rests on "
+              "were dropped from it, nine rows gave no reason, 1a and 1b are judged at the natural k not the paper's, "
+              "and the verdict figure shows each claim's first measure without saying so",
+              "restore the counts and say what each row rests on",
+              answered="reporting: each measure with the models it rests on, each per-model claim with the models it "
+                       "holds on per seed, the once-per-model claims named, and the figure's first measure said"),
+)
 
 __all__ = ["AMENDMENTS_V7", "CONCLUSION_RULE_V7", "FIXED_V7", "PROTOCOL_V7", "RESPONSE_V7", "deformity"]
