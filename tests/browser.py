@@ -215,6 +215,9 @@ def visit_site(folder: Path, screenshots: Path, timeout: float = 60.0) -> dict:
                         got["raw tables"] = raw_table_lines(text)
                         got["widget text"] = WIDGET_REPR.findall(text)
                         got["wide outputs"] = page.eval_on_selector_all("div.cell_output", WIDE_OUTPUTS)
+                        if not name.startswith(LONG_PAGES):
+                            height = page.evaluate("document.documentElement.scrollHeight")
+                            got["tall"] = [height] if height > TALLEST else []
                         got["images"] = page.eval_on_selector_all(
                             "img", "imgs => imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src)")
                         if name == "index.html":
@@ -258,6 +261,10 @@ WIDGET_REPR = re.compile(r"\b(?:VBox|HBox|Box|Dropdown|IntSlider|FloatSlider|Out
 #: The output boxes of a notebook page whose content is wider than the box (a printed line or a
 #: table running past its edge): their width, and the content's, in CSS pixels.
 WIDE_OUTPUTS = "boxes => boxes.filter(b => b.scrollWidth > b.clientWidth + 1).map(b => [b.clientWidth, b.scrollWidth])"
+
+#: No page is taller than this (CSS pixels at the desktop's width) but the reference pages that
+#: list everything (the API, the index): a notebook or a docs page that long is split.
+TALLEST, LONG_PAGES = 30_000, ("_api/", "genindex", "py-modindex")
 
 #: The widths a reader sees the site at: a desktop window, and a phone.
 DESKTOP, PHONE = {"width": 1300, "height": 900}, {"width": 390, "height": 844}

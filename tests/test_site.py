@@ -182,3 +182,13 @@ def test_a_landing_table_wider_than_its_column_is_found_at_each_width(tmp_path):
     assert got["wide tables"] and got["wide tables on a phone"]  # twelve columns fit neither
     got = browser.visit_site(fine, tmp_path / "s2")["pages"]["index.html"]
     assert got["wide tables"] == [] and got["wide tables on a phone"] == []
+
+
+def test_a_page_taller_than_a_reader_scrolls_is_found(tmp_path):
+    why = browser.missing()
+    if why:
+        pytest.skip(why)
+    (tmp_path / "tall.html").write_text(f'<html><body><div style="height: {browser.TALLEST + 5000}px">x</div></body></html>')
+    (tmp_path / "short.html").write_text('<html><body><p>a short page</p></body></html>')
+    seen = browser.visit_site(tmp_path, tmp_path / "shots")["pages"]
+    assert seen["tall.html"]["tall"] and seen["short.html"]["tall"] == []
