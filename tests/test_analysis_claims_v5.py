@@ -109,4 +109,5 @@ def test_each_measure_shows_the_models_it_rests_on():
     assert got.label == v4.DEPENDS_ON_MEASURE and got.measure_models == {v5.MEAN: (0, 2), v5.PEAK: (1, 2)}
     from paper_lib.present.conclusion import _reads
 
-    assert _reads(got) == "depends on the measure: partly reproduces by 95th percentile; does not reproduce by mean"
+    assert _reads(got) == ("depends on the measure: partly reproduces by 95th percentile (holds or partly on 1 of 2 "
+                           "models); does not reproduce by mean (holds or partly on 0 of 2 models)")

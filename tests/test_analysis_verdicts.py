@@ -180,7 +180,7 @@ def test_the_conclusion_names_each_claim_under_its_label_with_its_robustness():
     details = next(r for r in conclusion.details_table(m, "v3").splitlines() if r.startswith("| 7a |"))
     assert "| 0, 0, 0 of 2 |" in details  # on each seed, the models it holds on: what the rule reads
     disputed = [f"O{i}" for i, o in enumerate(claims.protocol.OBJECTIONS["v3"], 1) if "7a" in o.claims and not o.answered]
-    assert disputed and f"disputed: {', '.join(disputed)}" in bullets and seven.endswith(f"| disputed: {', '.join(disputed)} |")
+    assert disputed and f"disputed: {', '.join(disputed)}" in bullets and f"| disputed: {', '.join(disputed)}; holds on 0, 0, 0 of 2 models" in seven
     assert "**Disputed.**" in conclusion.conclusion_in_words(m, "v3")
 
 

@@ -32,8 +32,10 @@ def built(tmp_path_factory):
 def test_the_site_builds_from_the_committed_files_without_executing_them(built):
     out, index = built
     assert index == out / "index.html"
-    notebooks = sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb"))
-    assert sorted(p.stem for p in (out / "notebooks").glob("*.html")) == notebooks
+    pages = sorted(name.removesuffix(".ipynb") for path in (ROOT / "notebooks").glob("*.ipynb")
+                   for name, _ in site.site_pages(json.loads(path.read_text()), path.name))
+    assert sorted(p.stem for p in (out / "notebooks").glob("*.html")) == pages  # every notebook, 08 in parts
+    assert len(pages) > len(list((ROOT / "notebooks").glob("*.ipynb")))
     # the committed outputs, as they are: a printed line of notebook 05
     printed = [o["text"] for c in json.loads((ROOT / "notebooks" / "05_trajectory_3d.ipynb").read_text())["cells"]
                if c["cell_type"] == "code" for o in c["outputs"] if o.get("name") == "stdout"]
@@ -192,3 +194,19 @@ def test_a_page_taller_than_a_reader_scrolls_is_found(tmp_path):
     (tmp_path / "short.html").write_text('<html><body><p>a short page</p></body></html>')
     seen = browser.visit_site(tmp_path, tmp_path / "shots")["pages"]
     assert seen["tall.html"]["tall"] and seen["short.html"]["tall"] == []
+
+
+def test_a_notebook_that_names_its_sections_shows_as_one_page_per_section():
+    nb = {"metadata": {"paper_lib": {site.SPLIT: ["## "]}}, "cells": [
+        {"cell_type": "markdown", "metadata": {}, "source": "# 99 — A title"},
+        {"cell_type": "markdown", "metadata": {}, "source": "## First\nintro"},
+        {"cell_type": "code", "metadata": {}, "outputs": [], "source": "x = 1"},
+        {"cell_type": "markdown", "metadata": {}, "source": "## Second\ntext"},
+        {"cell_type": "code", "metadata": {}, "outputs": [], "source": "y = 2"}]}
+    pages = site.site_pages(nb, "99_x.ipynb")
+    assert [name for name, _ in pages] == ["99_x.ipynb", "99_x_part02.ipynb"]
+    first, second = (p["cells"] for _, p in pages)
+    assert "".join(first[0]["source"]) == "# 99 — A title" and "x = 1" in str(first)  # title, set-up, first section
+    assert "".join(second[0]["source"]).startswith("# 99 — A title, part 2: Second") and "y = 2" in str(second)
+    assert "Part 2 of 2" in second[1]["source"] and "{download}" in second[1]["source"]
+    assert [name for name, _ in site.site_pages({**nb, "metadata": {}}, "99_x.ipynb")] == ["99_x.ipynb"]
