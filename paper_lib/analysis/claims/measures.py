@@ -55,7 +55,10 @@ def elbow_strength(curve, window: float = ELBOW_WINDOW):
         if k < 4 or hi > ks[-1] or costs[ks == hi][0] <= 0 or k - lo < 1 or hi - k < 1:
             continue
         out_k.append(int(k))
-        out_e.append(_slope(ks, costs, lo, k) / _slope(ks, costs, k, hi))
+        before, after = _slope(ks, costs, lo, k), _slope(ks, costs, k, hi)
+        # a curve flat after k (no k-means cost curve is; a made-up one can be) has an elbow of
+        # infinite strength there, whichever way the last bits of a zero slope round
+        out_e.append(before / after if abs(after) > 1e-12 * max(abs(before), 1.0) else np.inf)
     return np.array(out_k), np.array(out_e)
 
 
