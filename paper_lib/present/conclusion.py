@@ -94,7 +94,9 @@ def _reads(c) -> str:
             f"{c.words.get(v, v)} by {', '.join(m + rests(m) for m, x in c.by_measure.items() if x == v)}"
             for v in ORDER if v in c.by_measure.values())
     if c.label == UNSTABLE and len(c.spans) > 1:
-        return f"unstable (its seeds and perturbations span {', '.join(c.words.get(x, x) for x in c.spans)})"
+        common = max(set(c.per_seed), key=lambda x: (c.per_seed.count(x), x))
+        return (f"unstable: {c.words.get(common, common)} on {c.per_seed.count(common)} of {len(c.per_seed)} seeds (its "
+                f"seeds and perturbations span {', '.join(c.words.get(x, x) for x in c.spans)})")
     return c.reads
 
 
@@ -120,12 +122,14 @@ def _note(c, matrix=None, version: str = claims.CURRENT) -> str:
     models it holds on (first seed; claim 4: the k from which the period stays within), and for a
     comparison of walks with runs by several measures the gap it measured (:func:`_gaps`)."""
     notes = [c.scope] if c.scope else []
-    if c.holds_per_seed:
-        notes.append(f"holds on {_holds_per_seed(c)} models (seeds {matrix.seeds[0]}-{matrix.seeds[-1]})"
-                     if matrix is not None else "")
-    notes += [f"always met, so not tested: {m}" for m in c.always_met]
+    first = f" by its first measure ({next(iter(c.by_measure))})" if c.by_measure else ""
+    if c.holds_per_seed and matrix is not None:
+        notes.append(f"holds{first} on {_holds_per_seed(c)} models (seeds {matrix.seeds[0]}-{matrix.seeds[-1]})")
+    notes += [f"met on every model and seed, so it decides nothing: {m}" for m in c.always_met]
     if matrix is not None:
         notes.append(_gaps(matrix, c, version))
+        if c.claim in claims.across_models(version) and not c.by_measure:
+            notes.append(f"first seed: {matrix.across_seeds(c.claim, version, c.k_name)[0].found}")
     if c.scope and claims.FPS_LABEL in c.changed_by:
         notes.append(f"its conclusion changes at {claims.FPS_LABEL}")
     tested = {s: (v, k) for s, (v, verdict, k) in c.reported.items() if verdict != claims.NOT_TESTABLE}
@@ -156,7 +160,8 @@ def _table(matrix, found, version: str) -> str:
         objections = _objections(c.claim, version)
         if objections:
             note = f"disputed: {', '.join(objections)}" + ("" if note == "-" else f"; {note}")
-        rows.append((c.claim, c.paper, f"{_reads(c)}, {c.agreeing} of {n} seeds", _robustness(c), note))
+        agreed = "" if c.label == UNSTABLE else f", {c.agreeing} of {n} seeds"
+        rows.append((c.claim, c.paper, f"{_reads(c)}{agreed}", _robustness(c), note))
     return table(rows, ("claim", "the paper says", "conclusion", "robustness", "rests on"))
 
 
@@ -219,7 +224,7 @@ def _lead(matrix, found, version: str) -> str:
     return (f"Judged by protocol {version} on {len(sets)} models of the CMU captures ({walks} walks, "
             f"{len(sets) - walks} runs), k-means seeds {matrix.seeds[0]}-{matrix.seeds[-1]}, each claim at the k the "
             f"paper states it for ({', '.join(f'{kind} {k}' for kind, k in paper.CLUSTERS.items())}"
-            + (f"; {' and '.join(once)}, about the natural number itself, once per model" if once else "")
+            + (f"; {' and '.join(once)}, about the natural number itself, at the natural k" if once else "")
             + f"), {len(found)} claims: " + "; ".join(f"**{label}** {len(cs)}: {', '.join(named(c) for c in cs)}"
                                    for label, cs in by.items()) + ". " + scale)
 
