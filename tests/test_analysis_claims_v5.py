@@ -95,8 +95,8 @@ def test_a_seed_split_reads_unstable_with_what_it_spans_even_when_perturbations_
     assert got.label == UNSTABLE and got.spans == (REPRODUCES, PARTLY_REPRODUCES, DOES_NOT_REPRODUCE)
     from paper_lib.present.conclusion import _reads
 
-    assert _reads(got) == ("unstable (its seeds and perturbations span reproduces, partly reproduces, does not "
-                           "reproduce)")
+    assert _reads(got) == ("unstable: reproduces on 3 of 5 seeds (its seeds and perturbations span reproduces, "
+                           "partly reproduces, does not reproduce)")
 
 
 def test_each_measure_shows_the_models_it_rests_on():
