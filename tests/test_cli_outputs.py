@@ -98,3 +98,15 @@ def test_claims_on_a_motion_without_a_cycle_are_not_testable_not_a_crash(gesture
     by_id = {c["id"]: c for c in result["claims"]}
     for n in ("3a", "4", "5a", "5b", "7a", "7b"):
         assert set(by_id[n]["verdicts"].values()) == {"not testable"}
+
+
+def test_the_kernels_shutdown_race_is_not_logged_and_other_records_are():
+    import logging
+
+    from paper_lib.repro.notebooks import _ShutdownRace
+
+    race = _ShutdownRace()
+    record = logging.LogRecord("tornado.general", logging.ERROR, "", 0, "Uncaught exception in ZMQStream callback",
+                               None, None)
+    other = logging.LogRecord("tornado.general", logging.ERROR, "", 0, "something else went wrong", None, None)
+    assert not race.filter(record) and race.filter(other)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import copy
 import json
+import logging
 import os
 import shutil
 import tempfile
@@ -115,6 +116,16 @@ def _settle(new, old):
     return settle(coalesce_streams(copy.deepcopy(new)), coalesce_streams(copy.deepcopy(old)))
 
 
+class _ShutdownRace(logging.Filter):
+    """Drops the one log record a kernel shut down after a failed cell can leave behind: a ZMQ
+    stream's callback that finds its socket closed while a reply was due (pyzmq logs it through
+    tornado as an uncaught exception, with a traceback from deep inside). The failed cell itself
+    is reported, in one line, by :func:`execute_notebook`."""
+
+    def filter(self, record) -> bool:
+        return "ZMQStream callback" not in record.getMessage()
+
+
 def execute_notebook(path: Path, timeout: int, kernel_dir: str,
                      reply_slice: float | None = REPLY_SLICE) -> tuple[float, list[str]]:
     """Execute one notebook and keep what did not change (module docstring): (seconds, how
@@ -130,6 +141,8 @@ def execute_notebook(path: Path, timeout: int, kernel_dir: str,
     nb = copy.deepcopy(old)
     for cell in nb.cells:
         cell.metadata.pop("execution", None)
+    race = _ShutdownRace()
+    logging.getLogger("tornado.general").addFilter(race)
     try:
         # IPC transport: a local kernel needs no TCP port. No timing metadata, and streams merged
         # (a busy machine splits one print into several outputs): stable files.
@@ -140,6 +153,8 @@ def execute_notebook(path: Path, timeout: int, kernel_dir: str,
         raise PaperLibError(f"{path}: a cell failed ({exc.ename}: {exc.evalue}); the notebook was not rewritten") from None
     except (CellTimeoutError, DeadKernelError) as exc:
         raise PaperLibError(f"{path}: {str(exc).splitlines()[0]}; the notebook was not rewritten") from None
+    finally:
+        logging.getLogger("tornado.general").removeFilter(race)
     _drop_widget_state(nb)
     changes = keep_unchanged(nb, old)
     if changes:
