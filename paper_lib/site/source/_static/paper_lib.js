@@ -16,3 +16,11 @@ document.addEventListener("DOMContentLoaded", () => {
     }
   }
 });
+
+// The gallery's table of figures is a grid of cards on the site (paper_lib.css): each figure's
+// thumbnails over its caption, ours and the notebook that made it.
+document.addEventListener("DOMContentLoaded", () => {
+  if (!/\/docs\/gallery\.html$/.test(location.pathname)) return;
+  const table = document.querySelector("article table");
+  if (table) table.classList.add("paper-lib-gallery");
+});
