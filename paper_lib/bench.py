@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import signal
 import statistics
 import subprocess
@@ -167,7 +168,6 @@ def explorer_stress(reply_slice, runs: int = 30, limit: float = 60.0, other="06_
     the seconds of each run. Without the runner's sliced wait (``reply_slice=None``), a run
     now and then sits idle for the whole cell timeout (jupyter/nbclient#312); ``limit`` is the
     cell timeout here (instead of 600 s), so such a run shows as one that reached it."""
-    import shutil
     import tempfile
 
     from .repro.notebooks import NOTEBOOK_DIR, execute_notebook
@@ -249,7 +249,23 @@ def _source_at(commit: str) -> Path:
     cache = root / "data" / "cache"
     if cache.is_dir():
         (folder / "data" / "cache").symlink_to(cache, target_is_directory=True)
+    _kernels_for(folder / "paper_lib" / "method", root / "paper_lib" / "method", commit)
     return folder
+
+
+def _kernels_for(old: Path, here: Path, commit: str):
+    """The compiled kernels of an old tree (git archive holds their C sources only): this
+    checkout's builds, when the old sources are the same bytes; a commit whose kernels differ
+    cannot be timed from here."""
+    sources = sorted(p.name for p in old.glob("*.[ch]"))
+    if not sources:
+        return  # before the kernels (fc9bb85 and earlier)
+    changed = [n for n in sources if not (here / n).is_file() or (here / n).read_bytes() != (old / n).read_bytes()]
+    if changed:
+        raise PaperLibError(f"bench: the kernels of {commit} ({', '.join(changed)}) differ from this checkout's; "
+                            "build that commit (pip install -e) and time it there")
+    for built in here.glob("_*.so"):
+        shutil.copy2(built, old / built.name)
 
 
 def _process(source: Path, args):
@@ -305,8 +321,6 @@ def command_comparison():
     """Whole-process commands, the code of :data:`BASELINE` against this checkout, alternated,
     idle and then beside one busy process; each line says whether its target is met. Then one
     judgement of the walk by each, by step."""
-    import shutil
-
     from ._parallel import available_cores
 
     old, new = _source_at(BASELINE), Path(__file__).resolve().parents[1]
