@@ -243,26 +243,17 @@ class Matrix:
         """One conclusion per seed of a per-model claim (:meth:`_seed_verdicts`)."""
         return tuple(conclusion(v) for v in self._seed_verdicts(version, verdict_of, sets))
 
-    def measures(self, claim: str, version: str, k_name: str) -> tuple[str, ...]:
-        """The names of a claim's measures (v4 on; the first the verdict's), or () for one."""
-        if claim in claims.across_models(version):
-            got = self._cross(claim, version, k_name, self.judged)
-            return next((tuple(n for n, _ in c.by_measure) for c in got if c.by_measure), ())
-        for s in self.headline_sets(version):
-            for jd in self.judged[s]:
-                c = jd.claims[version][claim][k_name]
-                if c.by_measure:
-                    return tuple(n for n, _ in c.by_measure)
-        return ()
+    @staticmethod
+    def _measures(judged) -> tuple[str, ...]:
+        """The names of the measures of the first of ``judged`` (Claims) that has more than one
+        (v4 on; the first the verdict's), or ()."""
+        return next((tuple(n for n, _ in c.by_measure) for c in judged if c.by_measure), ())
 
-    def _measure_models(self, claim: str, version: str, k_name: str, measure: str) -> tuple[int, int]:
-        """(the models a measure of a claim holds or partly holds on, the models it can test) on
-        the first seed; for a claim judged across models, (1 or 0, 1)."""
-        if claim in claims.across_models(version):
-            got = dict(self._cross(claim, version, k_name, self.judged)[0].by_measure).get(measure, claims.NOT_TESTABLE)
-            return int(got in (claims.HOLDS, claims.PARTLY)), int(got != claims.NOT_TESTABLE)
-        got = [dict(self.judged[s][0].claims[version][claim][k_name].by_measure).get(measure, claims.NOT_TESTABLE)
-               for s in self.headline_sets(version)]
+    @staticmethod
+    def _measure_models(first_seed, measure: str) -> tuple[int, int]:
+        """(the models a measure holds or partly holds on, the models it can test), from the first
+        seed's Claims of a claim on each model (a claim judged across models: its one Claim)."""
+        got = [dict(c.by_measure).get(measure, claims.NOT_TESTABLE) for c in first_seed]
         return sum(v in (claims.HOLDS, claims.PARTLY) for v in got), sum(v != claims.NOT_TESTABLE for v in got)
 
     def _always_met(self, claim: str, version: str, k_name: str) -> tuple[str, ...]:
@@ -286,17 +277,19 @@ class Matrix:
         strides = {f"{RUN_STRIDES_LABEL} x{f:g}": RUN_STRIDES * f for f in (rule.run_strides if rule else ())}
         for r in claims.WRITTEN[version]:
             name = r.headline
-            measures = self.measures(r.claim, version, name)
             if r.claim in cross:
+                seeds_judged = self._cross(r.claim, version, name, self.judged)
+                measures, first_seed = self._measures(seeds_judged), seeds_judged[:1]
+
                 def across_seed(sets=None, measure=None):
+                    got = seeds_judged if sets is None else self._cross(r.claim, version, name, self.judged, sets)
                     return tuple(ACROSS_CONCLUSION[c.verdict if measure is None else dict(c.by_measure).get(
-                        measure, claims.NOT_TESTABLE)] for c in self._cross(r.claim, version, name, self.judged, sets))
+                        measure, claims.NOT_TESTABLE)] for c in got)
 
                 per_seed = across_seed()
                 counts = {v: int(cross[r.claim][name][0] == v) for v in claims.VERDICTS}
                 holds = ()
-                edges = [(ACROSS_SETS, claims.nearest_margin(self._cross(r.claim, version, name, self.judged),
-                                                             list(self.seeds)))]
+                edges = [(ACROSS_SETS, claims.nearest_margin(seeds_judged, list(self.seeds)))]
                 others = {label: tuple(ACROSS_CONCLUSION[v] for v in vs)
                           for label, vs in cross_perturbed.get(r.claim, {}).get(name, {}).items()}
                 if version in self.perturbed:
@@ -304,6 +297,10 @@ class Matrix:
                 by_measure = {n: over_seeds(across_seed(measure=n), fewest)[0] for n in measures}
                 reported = {}
             else:
+                first_seed = [self.judged[s][0].claims[version][r.claim][name] for s in self.headline_sets(version)]
+                measures = self._measures(c for s in self.headline_sets(version) for jd in self.judged[s]
+                                          for c in [jd.claims[version][r.claim][name]])
+
                 def cell(s, i, label=None, measure=None):
                     jd = self.judged[s][i]
                     if label is not None:
@@ -353,7 +350,7 @@ class Matrix:
                 seen = set(per_seed) | {c for each in others.values() for c in each}
                 spans = tuple(c for c in claims.CONCLUSIONS if c in seen)
             measure_models = {} if not (rule and rule.unstable_first) else {
-                n: self._measure_models(r.claim, version, name, n) for n in measures}
+                n: self._measure_models(first_seed, n) for n in measures}
             always_met = () if r.claim in cross else self._always_met(r.claim, version, name)
             rows.append(Conclusion(r.claim, r.paper, name, label, agreeing, per_seed, holds, counts,
                                    None if version not in self.perturbed and not changed else not changed, changed, edge,

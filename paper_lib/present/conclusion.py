@@ -117,19 +117,18 @@ def _gaps(matrix, c, version: str) -> str:
             f"paper: {paper.CLUSTERS['walk'] - paper.CLUSTERS['run']:+d})")
 
 
-def _note(c, matrix=None, version: str = claims.CURRENT) -> str:
+def _note(c, matrix, version: str) -> str:
     """What the conclusion states beside its label: its scope, the figure it reports over the
     models it holds on (first seed; claim 4: the k from which the period stays within), and for a
     comparison of walks with runs by several measures the gap it measured (:func:`_gaps`)."""
     notes = [c.scope] if c.scope else []
     first = f" by its first measure ({next(iter(c.by_measure))})" if c.by_measure else ""
-    if c.holds_per_seed and matrix is not None:
+    if c.holds_per_seed:
         notes.append(f"holds{first} on {_holds_per_seed(c)} models (seeds {matrix.seeds[0]}-{matrix.seeds[-1]})")
     notes += [f"met on every model and seed, so it decides nothing: {m}" for m in c.always_met]
-    if matrix is not None:
-        notes.append(_gaps(matrix, c, version))
-        if c.claim in claims.across_models(version) and not c.by_measure:
-            notes.append(f"first seed: {matrix.across_seeds(c.claim, version, c.k_name)[0].found}")
+    notes.append(_gaps(matrix, c, version))
+    if c.claim in claims.across_models(version) and not c.by_measure:
+        notes.append(f"first seed: {matrix.across_seeds(c.claim, version, c.k_name)[0].found}")
     if c.scope and claims.FPS_LABEL in c.changed_by:
         notes.append(f"its conclusion changes at {claims.FPS_LABEL}")
     tested = {s: (v, k) for s, (v, verdict, k) in c.reported.items() if verdict != claims.NOT_TESTABLE}
