@@ -15,6 +15,7 @@ from ..analysis import claims
 from ..analysis.claims.protocol import (CONCLUDING, FOUND, DOES_NOT_REPRODUCE, ERRATA_FOUND, NOT_TESTABLE_HERE,
                                         OBJECTIONS, PARTLY_REPRODUCES, REPRODUCES, UNSTABLE)
 from ..analysis.claims.v4 import DEPENDS_ON_MEASURE, FRAGILE_CONCLUSION
+from .findings import WRITTEN_FOR, what_we_found
 from .tables import table
 
 K_WORDS = {"paper_k": "the paper's k", "natural_k": "the natural k"}
@@ -80,15 +81,16 @@ def _why_not(matrix, c, version) -> str:
     return "; ".join(f"{why} ({n})" for why, n in reasons.most_common(2))
 
 
-def _reads(c) -> str:
+def _reads(c, models: bool = True) -> str:
     """The conclusion as the rule words it: its label (the claim's own words for it), with what a
-    fragile conclusion or one that depends on the measure stands on."""
+    fragile conclusion or one that depends on the measure stands on (``models``: with how many
+    models each measure holds or partly holds on)."""
     if c.label == FRAGILE_CONCLUSION:
         return f"fragile (at the stated thresholds: {c.words.get(c.stated, c.stated)})"
     if c.label == DEPENDS_ON_MEASURE:
         def rests(m):
             held, tested = c.measure_models.get(m, (0, 0))
-            return f" (holds or partly on {held} of {tested} models)" if tested > 1 else ""
+            return f" (holds or partly on {held} of {tested} models)" if models and tested > 1 else ""
 
         return "depends on the measure: " + "; ".join(
             f"{c.words.get(v, v)} by {', '.join(m + rests(m) for m, x in c.by_measure.items() if x == v)}"
@@ -152,16 +154,34 @@ def conclusion_table(matrix, version: str = claims.CURRENT) -> str:
 
 
 def _table(matrix, found, version: str) -> str:
-    n = len(matrix.seeds)
     rows = []
     for c in found:
         note = _note(c, matrix, version)
         objections = _objections(c.claim, version)
         if objections:
             note = f"disputed: {', '.join(objections)}" + ("" if note == "-" else f"; {note}")
-        agreed = "" if c.label == UNSTABLE else f", {c.agreeing} of {n} seeds"
-        rows.append((c.claim, c.paper, f"{_reads(c)}{agreed}", _robustness(c), note))
+        rows.append((c.claim, c.paper, _concluded(c, matrix), _robustness(c), note))
     return table(rows, ("claim", "the paper says", "conclusion", "robustness", "rests on"))
+
+
+def _concluded(c, matrix, models: bool = True) -> str:
+    """The conclusion as the rule words it (:func:`_reads`), with how many seeds give it."""
+    return _reads(c, models) + ("" if c.label == UNSTABLE else f", {c.agreeing} of {len(matrix.seeds)} seeds")
+
+
+def landing_table(matrix, found, version: str) -> str:
+    """The landing page's table, one row per claim: the claim, the paper's words, what we found
+    (one sentence with its key number, :mod:`.findings`), the conclusion (with the open
+    objections that dispute it) and its robustness; what each conclusion rests on is
+    :func:`conclusion_table`'s."""
+    rows = []
+    for c in found:
+        objections = _objections(c.claim, version)
+        rows.append((c.claim, c.paper, what_we_found(matrix, c, version),
+                     _concluded(c, matrix, models=False) + (f" (disputed: {', '.join(objections)})" if objections else ""),
+                     _robustness(c)))
+    return table(rows, ("claim", "the paper says", f"what we found (seed {matrix.seeds[0]})", "conclusion",
+                        "robustness"))
 
 
 def details_table(matrix, version: str = claims.CURRENT) -> str:
@@ -230,10 +250,13 @@ def _lead(matrix, found, version: str) -> str:
 
 def conclusion(matrix, version: str = claims.CURRENT) -> str:
     """The conclusion at a glance, as Markdown: the lead paragraph (each label with its claims),
-    then :func:`conclusion_table`; :func:`conclusion_in_words` has each claim's robustness, the
-    rule and the open objections, :func:`details_table` the working."""
+    then :func:`landing_table`; :func:`conclusion_table` has what each conclusion rests on,
+    :func:`conclusion_in_words` each claim's robustness, the rule and the open objections,
+    :func:`details_table` the working. A version the sentences were not written for
+    (:data:`~.findings.WRITTEN_FOR`) shows what each conclusion rests on in their place."""
     found = matrix.conclusions(version)
-    return f"{_lead(matrix, found, version)}\n\n{_table(matrix, found, version)}"
+    table = landing_table if version in WRITTEN_FOR else _table
+    return f"{_lead(matrix, found, version)}\n\n{table(matrix, found, version)}"
 
 
 def conclusion_in_words(matrix, version: str = claims.CURRENT) -> str:
