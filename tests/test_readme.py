@@ -14,7 +14,7 @@ def test_the_readmes_and_the_docs_results_are_the_notebooks_outputs():
     found = 0
     for path in blocks.files():
         for name, body in blocks.blocks(path.read_text()).items():
-            assert body == outputs[name], f"{path.name}: {name}"
+            assert body == blocks.rebased(outputs[name], path), f"{path.name}: {name}"
             found += 1
     assert found >= len(outputs) > 0
 
@@ -30,6 +30,16 @@ def test_a_stale_or_unnamed_block_is_found(tmp_path, monkeypatch):
     page.write_text("<!-- begin: nowhere -->\n<!-- end: nowhere -->\n")
     with pytest.raises(PaperLibError, match="no notebook cell names the block"):
         blocks.sync()
+
+
+def test_a_blocks_links_are_rebased_from_the_notebooks_onto_the_file():
+    from paper_lib.repro import blocks
+
+    text = "[O1](../docs/protocol.md#the-objections-to-v7), [a](https://x.org/a.md), [b](#here), ![f](../figures/f.png)"
+    assert blocks.rebased(text, ROOT / "README.md") == ("[O1](docs/protocol.md#the-objections-to-v7), "
+                                                        "[a](https://x.org/a.md), [b](#here), ![f](figures/f.png)")
+    assert blocks.rebased(text, ROOT / "docs" / "results.md").startswith("[O1](protocol.md#the-objections-to-v7), ")
+    assert blocks.rebased(text, ROOT / "notebooks" / "x.md") == text
 
 
 def test_the_readme_is_a_landing_page_that_leads_with_the_conclusion():

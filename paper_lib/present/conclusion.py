@@ -19,6 +19,9 @@ from .findings import WRITTEN_FOR, what_we_found
 from .tables import table
 
 K_WORDS = {"paper_k": "the paper's k", "natural_k": "the natural k"}
+#: Where a version's objections are defined, from the notebooks' folder (a block is rebased
+#: onto the page that copies it: :func:`paper_lib.repro.blocks.rebased`).
+OBJECTIONS_PAGE = "../docs/protocol.md#the-objections-to-{version}"
 #: The order the conclusion names its labels in.
 ORDER = (REPRODUCES, PARTLY_REPRODUCES, DOES_NOT_REPRODUCE, DEPENDS_ON_MEASURE, FRAGILE_CONCLUSION, UNSTABLE,
          NOT_TESTABLE_HERE)
@@ -177,8 +180,9 @@ def landing_table(matrix, found, version: str) -> str:
     rows = []
     for c in found:
         objections = _objections(c.claim, version)
+        linked = ", ".join(f"[{o}]({OBJECTIONS_PAGE.format(version=version)})" for o in objections)
         rows.append((c.claim, c.paper, what_we_found(matrix, c, version),
-                     _concluded(c, matrix, models=False) + (f" (disputed: {', '.join(objections)})" if objections else ""),
+                     _concluded(c, matrix, models=False) + (f" (disputed: {linked})" if objections else ""),
                      _robustness(c)))
     return table(rows, ("claim", "the paper says", f"what we found (seed {matrix.seeds[0]})", "conclusion",
                         "robustness"))

@@ -2,13 +2,15 @@
 
 A block is the text between ``<!-- begin: NAME -->`` and ``<!-- end: NAME -->`` in one of
 :func:`files`; it holds the Markdown output of the one notebook cell whose metadata names it,
-``"paper_lib": {"block": "NAME"}``. ``make figures`` rewrites every block after the notebooks
-have run (:func:`sync`); ``tests/test_readme.py`` checks that each is equal to its cell's output.
+``"paper_lib": {"block": "NAME"}``, its relative links rebased from the notebooks' folder onto
+the file's (:func:`rebased`). ``make figures`` rewrites every block after the notebooks have run
+(:func:`sync`); ``tests/test_readme.py`` checks that each is its cell's output.
 """
 
 from __future__ import annotations
 
 import json
+import os
 import re
 from pathlib import Path
 
@@ -18,6 +20,18 @@ from .notebooks import NOTEBOOK_DIR
 
 ROOT = NOTEBOOK_DIR.parent
 BLOCK = re.compile(r"<!-- begin: ([^>]+?) -->\n(.*?)<!-- end: \1 -->", re.S)
+#: A Markdown link to a relative path (not an anchor, a URL or an absolute path), with its anchor.
+LINK = re.compile(r"\]\((?![#/]|[a-z]+:)([^)#\s]+)(#[^)\s]*)?\)")
+
+
+def rebased(text: str, path: Path) -> str:
+    """A block's text as it reads in ``path``: its relative links, written from the notebooks'
+    folder (where the cell's output reads them), rebased onto ``path``'s folder."""
+    def move(m):
+        target = Path(os.path.relpath(NOTEBOOK_DIR / m.group(1), path.parent)).as_posix()
+        return f"]({target}{m.group(2) or ''})"
+
+    return LINK.sub(move, text)
 
 
 def files() -> list[Path]:
@@ -58,10 +72,10 @@ def sync() -> list[str]:
         missing = sorted(set(blocks(text)) - set(outputs))
         if missing:
             raise PaperLibError(f"{path.name}: no notebook cell names the block(s) {', '.join(missing)}")
-        new = BLOCK.sub(lambda m: f"<!-- begin: {m.group(1)} -->\n{outputs[m.group(1)]}\n<!-- end: {m.group(1)} -->",
-                        text)
+        new = BLOCK.sub(lambda m: f"<!-- begin: {m.group(1)} -->\n{rebased(outputs[m.group(1)], path)}\n"
+                                  f"<!-- end: {m.group(1)} -->", text)
         if new != text:
-            changed += [f"{path.name}: {n}" for n, body in blocks(text).items() if body != outputs[n]]
+            changed += [f"{path.name}: {n}" for n, body in blocks(text).items() if body != rebased(outputs[n], path)]
             with atomic_path(path) as tmp:
                 tmp.write_text(new)
     return changed
