@@ -26,29 +26,49 @@ def test_v3_amends_v2_by_written_amendments_and_answers_every_point_of_the_revie
     assert {a for *_, amendments in claims.RESPONSE for a in amendments} == named  # every amendment answers a point
 
 
+def test_each_version_is_written_by_its_own_module():
+    import importlib
+    import inspect
+
+    from paper_lib.analysis.claims import protocol
+
+    for version in protocol.IN_FORCE:  # its rows, amendments, rule and response are its module's objects
+        module = importlib.import_module(f"paper_lib.analysis.claims.{version}")
+        own = {id(x) for x in vars(module).values()}
+        assert id(protocol.WRITTEN[version]) in own, version
+        for registry in (protocol.AMENDED, protocol.RESPONSES):
+            assert version not in registry or id(registry[version]) in own, version
+        source = inspect.getsource(module)  # its errata and objections are written at its end
+        assert version not in protocol.OBJECTIONS or f'OBJECTIONS["{version}"] = (' in source, version
+        assert version not in protocol.FOUND or f'FOUND["{version}"] = ' in source, version
+    assert not [n for n in vars(protocol) if n.startswith(("PROTOCOL_V", "AMENDMENTS", "FIXED")) or n == "RESPONSE"]
+    assert [e.version for e in protocol.errata()][:7] == ["v2", "v3", "v3", "v3", "v3", "v3", "v2"]  # E1-E7, v3's
+
+
 def test_no_protocol_text_speaks_of_sessions():
     from paper_lib.analysis.claims import protocol
 
-    texts = [protocol.FIXED, protocol.FIXED_V2, protocol.FIXED_V3, protocol.CONCLUSION_RULE]
+    texts = [claims.FIXED, claims.FIXED_V2, claims.FIXED_V3] + [c.text for c in protocol.CONCLUDING.values()]
     texts += [str(x) for rules in protocol.WRITTEN.values() for x in rules]
-    texts += [str(a) for a in claims.AMENDMENTS + claims.AMENDMENTS_V3] + [str(r) for r in claims.RESPONSE]
-    texts += [str(e) for e in protocol.ERRATA] + [str(o) for os in protocol.OBJECTIONS.values() for o in os]
-    texts.append(protocol.ERRATA_FOUND)
+    texts += [str(a) for amended in protocol.AMENDED.values() for a in amended]
+    texts += [str(r) for response in protocol.RESPONSES.values() for r in response]
+    texts += [str(e) for e in protocol.errata()] + [str(o) for os in protocol.OBJECTIONS.values() for o in os]
+    texts += list(protocol.FOUND.values())
     assert not [t for t in texts if "session" in t.lower()]
 
 
 def test_an_erratum_corrects_what_the_matrix_credits_an_amendment_with_and_leaves_its_text():
     from paper_lib.analysis.claims import protocol
 
-    for e in protocol.ERRATA:  # each names a version in force and, for an amendment, one that exists
+    for e in protocol.errata():  # each names a version in force and, for an amendment, one that exists
         assert e.version in protocol.VERSIONS and e.said and e.correction
         if e.where.startswith("A") and e.where[1:].isdigit():
             assert 1 <= int(e.where[1:]) <= len(protocol.AMENDED[e.version])
-    a10 = protocol.AMENDMENTS_V3[9]
+    a10 = claims.AMENDMENTS_V3[9]
     assert a10.moves_cells is False and a10.claims == ("runs",)  # as committed
     fixed = protocol.amendments("v3")[9]
     assert fixed.moves_cells is True and fixed.claims == ("2b",) and fixed.now == a10.now
-    a6 = protocol.AMENDMENTS[5]
+    a6 = claims.AMENDMENTS[5]
     assert protocol.amendments("v2")[5] == a6  # v2's erratum of A6 corrects a text only
 
 

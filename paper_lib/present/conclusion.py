@@ -12,7 +12,7 @@ import numpy as np
 
 from .. import paper
 from ..analysis import claims
-from ..analysis.claims.protocol import (CONCLUDING, FOUND, DOES_NOT_REPRODUCE, ERRATA_FOUND, NOT_TESTABLE_HERE,
+from ..analysis.claims.protocol import (CONCLUDING, FOUND, DOES_NOT_REPRODUCE, NOT_TESTABLE_HERE,
                                         OBJECTIONS, PARTLY_REPRODUCES, REPRODUCES, UNSTABLE)
 from ..analysis.claims.v4 import DEPENDS_ON_MEASURE, FRAGILE_CONCLUSION
 from .findings import WRITTEN_FOR, what_we_found
@@ -289,7 +289,7 @@ def conclusion_in_words(matrix, version: str = claims.CURRENT) -> str:
     rule = CONCLUDING[version]
     objections = [(i, o) for i, o in enumerate(OBJECTIONS.get(version, ()), 1) if not o.answered]
     disputed = ("" if not objections else
-                f"**Disputed.** Open objections to {version}, found {FOUND.get(version, ERRATA_FOUND)}, answered by no "
+                f"**Disputed.** Open objections to {version}, found {FOUND[version]}, answered by no "
                 "amendment yet (each claim's conclusion stands as the rule gives it): "
                 + "; ".join(f"O{i} ({', '.join(o.claims)}): {o.found}" for i, o in objections) + ".")
     return "\n\n".join(part for part in [

@@ -64,7 +64,7 @@ def order_table(rows) -> str:
 
 
 def protocol_table(rules) -> str:
-    """A written claims protocol (:data:`~paper_lib.analysis.claims.protocol.PROTOCOL_V2`, or v1's) as Markdown."""
+    """A written claims protocol (:data:`~paper_lib.analysis.claims.v2.PROTOCOL_V2`, or another version's) as Markdown."""
     names = {"paper_k": "the paper's k", "natural_k": "our natural k"}
     return table([(r.claim, r.paper, r.measure, r.threshold,
                    "once (the claim is about the natural k itself)" if r.once else

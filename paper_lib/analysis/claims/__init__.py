@@ -1,15 +1,18 @@
 """The paper's claims 1-7 as tests on fitted models, by one written protocol, in five parts:
 
-* :mod:`.protocol`: the protocol itself, data only: per claim the measure, the threshold and
-  the k it is headlined at, in every version (:data:`~.protocol.VERSIONS`, the amendments
-  between them, :data:`~.protocol.CURRENT`), the thresholds as named constants;
+* :mod:`.protocol`: what every version shares, data only: the verdicts' words, the thresholds of
+  v1-v3 as named constants (later versions and the measures read them), the shapes of a row, an
+  amendment, an erratum and an objection, and the registry each version writes itself into
+  (:data:`~.protocol.WRITTEN`, :data:`~.protocol.VERSIONS`, :data:`~.protocol.CURRENT`);
 * :mod:`.measures`: what is measured on a model for each claim; a measure the data cannot
   support raises :class:`~.measures.NotTestable`;
 * :mod:`.core`: the judged :class:`~.core.Claim`, the registry of verdict functions under
   (version, claim id), and the helpers every version shares;
-* :mod:`.v1`, :mod:`.v2` and :mod:`.v3`: one verdict function per claim of each version (a
-  later version's unchanged claims are an earlier one's), applying its thresholds to the
-  measures and returning each :class:`~.core.Test` it applied;
+* :mod:`.v1` to :mod:`.v7`: one module per version, in one place: its rows (``PROTOCOL_V3``,
+  ...), what was known when it was written, the amendments that made it, its response to the
+  review that led to it, its conclusion rule, its verdicts (one function per claim it changed; a
+  later version's unchanged claims are an earlier one's), and the errata and objections found
+  after it was in force;
 * :mod:`.run`: every claim at each k, over several k-means seeds, on every core, again under
   the perturbations of the robustness check, and as JSON.
 
@@ -24,10 +27,11 @@ from .core import (Claim, Finding, REGISTRY, Test, across_models, combine, not_t
                    scaled, successors, thresholds_of, verdict_of)
 from .measures import (NotTestable, calibration, chain_cycles, elbow_strength, k_enter, k_sweep, KSweep,
                        phase_matched_error, self_transitions, startup_states)
-from .protocol import (AMENDED, AMENDMENTS, AMENDMENTS_V3, CONCLUSION_RULE, CONCLUSIONS, CURRENT, ELBOW_RATIO, FAILS,
-                       FIXED, FIXED_V2, FIXED_V3, HOLDS, KINDS, NOT_TESTABLE, PARTLY, PERIOD_TOLERANCE, PERTURBATIONS,
-                       PROTOCOL_V1, PROTOCOL_V2, PROTOCOL_V3, RESPONSE, SEEDS, UNSTABLE, VERDICTS, VERSIONS,
-                       WRITTEN)
+from .protocol import (AMENDED, CONCLUSIONS, CURRENT, ELBOW_RATIO, FAILS, HOLDS, KINDS, NOT_TESTABLE, PARTLY,
+                       PERIOD_TOLERANCE, PERTURBATIONS, SEEDS, UNSTABLE, VERDICTS, VERSIONS, WRITTEN)
+from .v1 import FIXED, PROTOCOL_V1
+from .v2 import AMENDMENTS, FIXED_V2, PROTOCOL_V2
+from .v3 import AMENDMENTS_V3, CONCLUSION_RULE, FIXED_V3, PROTOCOL_V3, RESPONSE
 from . import run
 from .run import (DIAGNOSTIC, FPS_LABEL, JUDGED, SEEDS_LABEL, Judgement, across, across_seeds, common, judge,
                   judge_batches, judge_seeds, judged_k, nearest_margin, perturbed_verdicts, report, robustness_batches,

@@ -264,7 +264,7 @@ def rounded(x, nd=3):
 
 
 def conclusion(verdicts) -> str:
-    """The conclusion rule (:data:`~.protocol.CONCLUSION_RULE`) on one seed's verdicts of one
+    """The conclusion rule (:data:`~.protocol.CONCLUDING`) on one seed's verdicts of one
     claim, one per model: reproduces when it holds on more than half of the models that can test
     it, does not reproduce when it holds, or partly holds, on none of them, partly reproduces in
     between, not testable here when none can."""

@@ -1,6 +1,8 @@
-"""Protocol v1's verdicts (:data:`~.protocol.PROTOCOL_V1`): one function per claim, registered
-under ("v1", its id) (:func:`~.core.verdict`), applying v1's thresholds to the measures
-(:mod:`.measures`); :mod:`.v2` has the amended ones."""
+"""Protocol v1, in one place: its rows (:data:`PROTOCOL_V1`), what was known when it was written
+(:data:`FIXED`) and its verdicts, one function per claim, registered under ("v1", its id)
+(:func:`~.core.verdict`), applying v1's thresholds to the measures (:mod:`.measures`). Its
+thresholds are named constants of :mod:`.protocol` (later versions and the measures read them);
+:mod:`.v2` has the amended version."""
 
 from __future__ import annotations
 
@@ -8,9 +10,65 @@ import numpy as np
 
 from ... import paper
 from . import measures as m
+from . import protocol
 from .core import Finding, Test, combine, rounded, verdict
-from .protocol import (CYCLE_SHARE, DOMINANT, ELBOW_RATIO, FAILS, HOLDS, K_TOLERANCE, MULTIPLE_TOLERANCE, PAIR_MAJORITY,
-                       PARTLY, PERIOD_TOLERANCE, QUICKLY, REDUCTION, SPACING_MIN_K, SPACING_P, SWEEP_K_MAX)
+from .protocol import (CYCLE_SHARE, DOMINANT, ELBOW_RATIO, ELBOW_WINDOW, FAILS, HOLDS, K_TOLERANCE, MULTIPLE_TOLERANCE,
+                       PAIR_MAJORITY, PARTLY, PERIOD_TOLERANCE, QUICKLY, REDUCTION, Rule, SPACING_MIN_K, SPACING_P,
+                       STRIDE_FRACTION, SWEEP_K_MAX)
+
+# --- v1 as written ----------------------------------------------------------------------------
+FIXED = ("v1, 2026-12-15 (commit 39de88b): its measures and thresholds were written and committed before any of its own "
+         "verdicts was computed; an earlier claims module (commit 94cd039, the same day) had produced a different set of "
+         "verdicts on the same captures, and its numbers were known when v1 was written. The defaults of the model "
+         "(variance kept 0.95, rule 'gain' with tol 1%) date from 2026-12-13 (commit a996162), before the paper's numbers "
+         "were compared")
+
+
+PROTOCOL_V1 = (
+    Rule("1a", "a natural number of clusters shows on the cost curve: run 25, walk 30",
+         f"elbow strength E(k) = log-log slope of cost over k x [{1 / ELBOW_WINDOW:.2f}, 1] / slope over k x "
+         f"[1, {ELBOW_WINDOW:.2f}], k = 4..{int(40 / ELBOW_WINDOW)}; calibration: the tolerances of the gain rule "
+         "that give the paper's k",
+         f"holds: an elbow (E >= {ELBOW_RATIO:g}) within {K_TOLERANCE:.0%} of the paper's k; partly: no elbow "
+         "anywhere (the k is a tolerance choice); does not hold: an elbow elsewhere", "natural_k", once=True),
+    Rule("1b", "the walk needs more clusters than the run (its start-up)",
+         "natural k of every walk against every run (our rule)",
+         "holds: every walk above every run; partly: the walks' mean above the runs'", "natural_k", once=True),
+    Rule("2a", "the transition matrix is diagonal-dominant",
+         "p_ii of the occupied states that are left at least once",
+         f"holds: every p_ii > {DOMINANT:g}; partly: their mean > {DOMINANT:g}", "paper_k"),
+    Rule("2b", "the walk's self-transitions are higher than the run's",
+         "mean p_ii of every (walk, run) pair of trials",
+         "holds: the walk higher in every pair; partly: in more than half", "paper_k"),
+    Rule("3", "from any start the argmax path reaches a cycle; from the walk's start-up, quickly",
+         "every cycle of the argmax (j != i) graph, the starts that lead to each, its period; start-up = "
+         "off-cycle clusters with most frames before gait onset",
+         f"each of: (a) no start ends in a dead end, (b) a cycle covers a whole stride (period >= "
+         f"{STRIDE_FRACTION:.0%} of the data's), (c) every start-up cluster reaches such a cycle within "
+         f"{QUICKLY} transitions; holds: all, partly: some", "paper_k"),
+    Rule("4", "with the natural k the cycle's period equals the motion's",
+         f"period error (sum of 1/(1-p_ii) on the cycle vs the data period) at every k = 2..k_max; k_enter = "
+         f"the smallest k from which it stays within {PERIOD_TOLERANCE:.0%}",
+         f"holds: within {PERIOD_TOLERANCE:.0%} at k and k_enter within {K_TOLERANCE:.0%} of k (k is singled "
+         f"out); partly: within {PERIOD_TOLERANCE:.0%} at k only; does not hold: not within", "natural_k"),
+    Rule("5a", "too many clusters give unequally spaced key frames (a jerky playback)",
+         "coefficient of variation of consecutive key-frame distances, against k, for every k above k",
+         f"holds: Spearman rho > 0 with one-sided p < {SPACING_P:g} (at least {SPACING_MIN_K} k)", "natural_k"),
+    Rule("5b", "more than twice the natural k risks a cycle spanning a multiple of the period",
+         "model/data period ratio for every k in (2k, 3k] up to k_max",
+         f"holds: some ratio within {MULTIPLE_TOLERANCE:.0%} of an integer >= 2", "natural_k"),
+    Rule("6", "walk: 19 of its 30 clusters lie on the cycle; most of the other 11 model the start-up",
+         "share of clusters on the cycle; off-cycle clusters with most frames before gait onset",
+         f"holds: share in {CYCLE_SHARE[0]:.0%}-{CYCLE_SHARE[1]:.0%} and most off-cycle clusters are "
+         "start-up; partly: one of the two", "paper_k"),
+    Rule("7", "interpolated frames deviate; projection into the constrained space reduces the deviation",
+         "one played cycle (key frames joined by straight lines) against the mean captured stride at the "
+         "same phase (joint error, fraction of body height), and the bone-length error, each without and "
+         "with projection",
+         f"holds: projection lowers both by >= {REDUCTION:.0%}; partly: one; does not hold: neither", "paper_k"),
+)
+
+protocol.write("v1", PROTOCOL_V1)
 
 
 # --- claim 1 ------------------------------------------------------------------------------------

@@ -20,8 +20,9 @@ from . import measures as m
 from . import protocol
 from .core import Finding, Test, inherit, rounded, verdict, verdict_of
 from .protocol import (FOUND, LATER_ERRATA, OBJECTIONS, DEFORMITY_VARIANCE, DOES_NOT_REPRODUCE, ELBOW_RATIO, FAILS, HOLDS, K_TOLERANCE, PARTLY,
-                       PATCH_VARIANCE, PERIOD_TOLERANCE, PERTURBATIONS, PROTOCOL_V3, REDUCTION, REPRODUCES, ROBUSTNESS_FPS,
+                       PATCH_VARIANCE, PERIOD_TOLERANCE, PERTURBATIONS, REDUCTION, REPRODUCES, ROBUSTNESS_FPS,
                        SEEDS, SPEED_TOLERANCE, THRESHOLD_FACTORS, Amendment, Concluding, Erratum, Objection, Rule)
+from .v3 import PROTOCOL_V3
 
 # --- v4's thresholds (fixed before any v4 verdict was computed; see FIXED_V4) --------------------
 #: Claim 7a: a deformity is "slight" when the frames' mean shortening is at most this many times
