@@ -252,15 +252,43 @@ def _lead(matrix, found, version: str) -> str:
                                    for label, cs in by.items()) + ". " + scale)
 
 
+def legend(matrix, found, version: str) -> str:
+    """How to read the figure and the table, in the version's own numbers: a cell is one model's
+    verdict, a conclusion counts them (:func:`~paper_lib.analysis.claims.core.conclusion`), over
+    the seeds (:data:`~paper_lib.analysis.claims.protocol.CONCLUDING`), the measures and the
+    perturbations."""
+    rule = CONCLUDING[version]
+    n = len(matrix.seeds)
+    seeds = f"{rule.seeds} of the {n} seeds" if rule.seeds else f"a majority of the {n} seeds"
+    risks = [f"{c.claim}" for c in found if c.words]
+    first = [f"{c.claim}: {next(iter(c.by_measure))}" for c in found
+             if c.label == DEPENDS_ON_MEASURE and c.claim not in claims.across_models(version)]
+    fragile = (f"**Fragile**: {rule.fragile_at} or more of the perturbations change it (its conclusion at the "
+               "stated thresholds beside it); one that does is named under robustness" if rule.fragile_at else
+               "**Fragile**: a perturbation changes it (named under robustness)")
+    return ("How to read them: a cell of the figure is one model's verdict on one claim (holds, partly, does not "
+            "hold; ? when its seeds disagree, * when a perturbation changes it), and a claim's conclusion counts the cells, seed by seed. It "
+            "**reproduces** when it holds on more than half of the models that can test it, **partly reproduces** "
+            "when it holds on fewer but holds or partly holds on at least one, **does not reproduce** when on none"
+            + (f" (**observed** and **not observed** for the risk the paper warns of: {', '.join(risks)})" if risks
+               else "")
+            + f"; a conclusion needs {seeds} (seeds {matrix.seeds[0]}-{matrix.seeds[-1]}), else it is **unstable**, "
+            "shown with what its seeds give. "
+            + (f"**Depends on the measure**: the claim's defensible measures give different conclusions, each shown "
+               f"(the figure shows the first, {'; '.join(first)}). " if first else "")
+            + fragile + ". **Disputed**: an open objection of a referee bears on it.")
+
+
 def conclusion(matrix, version: str = claims.CURRENT) -> str:
     """The conclusion at a glance, as Markdown: the lead paragraph (each label with its claims),
-    then :func:`landing_table`; :func:`conclusion_table` has what each conclusion rests on,
+    then :func:`landing_table` and its :func:`legend`; :func:`conclusion_table` has what each conclusion rests on,
     :func:`conclusion_in_words` each claim's robustness, the rule and the open objections,
     :func:`details_table` the working. A version the sentences were not written for
     (:data:`~.findings.WRITTEN_FOR`) shows what each conclusion rests on in their place."""
     found = matrix.conclusions(version)
-    table = landing_table if version in WRITTEN_FOR else _table
-    return f"{_lead(matrix, found, version)}\n\n{table(matrix, found, version)}"
+    if version not in WRITTEN_FOR:
+        return f"{_lead(matrix, found, version)}\n\n{_table(matrix, found, version)}"
+    return f"{_lead(matrix, found, version)}\n\n{landing_table(matrix, found, version)}\n\n{legend(matrix, found, version)}"
 
 
 def conclusion_in_words(matrix, version: str = claims.CURRENT) -> str:
