@@ -168,7 +168,7 @@ def test_the_conclusion_names_each_claim_under_its_label_with_its_robustness():
     text = conclusion.conclusion(m, "v3")
     lead = text.split("\n\n")[0]
     bullets = conclusion.conclusion_in_words(m, "v3").split("\n\n")[0]
-    assert "on 2 models" in lead and "1 walks, 1 runs" in lead and "2 of 2 show no elbow" in lead
+    assert "on 2 models" in lead and "1 walks, 1 runs" in lead and "none of the 2 has an elbow" in lead
     assert "**does not reproduce** 2: 1a, 7a (disputed)" in lead  # both fail on every seed; O1 bears on 7a
     reproduces = next(b for b in bullets.splitlines() if b.startswith("* **Reproduces**"))
     assert "4 (" in reproduces and "changed by tolerance x0.8" in reproduces  # 1 of 2 holds under it: partly

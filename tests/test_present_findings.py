@@ -6,25 +6,28 @@ import pytest
 
 from paper_lib.analysis import claims
 from paper_lib.analysis.claims.protocol import DOMINANT
+from paper_lib.analysis.claims.v4 import ELBOW, KNEE
 from paper_lib.present import findings
 
 
 def stub(per_set=None, across=None):
-    """A verdict matrix with the face the sentences read: {set: {claim: (verdict, figures)}} on
-    the first seed, and the first seed's finding of each claim judged across models."""
+    """A verdict matrix with the face the sentences read: {set: {claim: (verdict, figures[,
+    by_measure])}} on the first seed, and the first seed's finding of each claim judged across
+    models, {claim: (figures, by_measure)}."""
     per_set = per_set or {}
 
     def judgement(s):
         def claim(number, k_name, version):
-            verdict, figures = per_set[s][number]
-            return SimpleNamespace(verdict=verdict, figures=figures)
+            verdict, figures, *by = per_set[s][number]
+            return SimpleNamespace(verdict=verdict, figures=figures, by_measure=tuple(*by))
         return SimpleNamespace(claim=claim)
 
-    return SimpleNamespace(
-        headline_sets=lambda version: tuple(per_set),
-        judged={s: [judgement(s)] for s in per_set},
-        across_seeds=lambda number, version, k_name: [SimpleNamespace(figures=(across or {})[number])],
-        seeds=(0, 1))
+    def across_seeds(number, version, k_name):
+        figures, by = (across or {})[number]
+        return [SimpleNamespace(figures=figures, by_measure=by)]
+
+    return SimpleNamespace(headline_sets=lambda version: tuple(per_set), judged={s: [judgement(s)] for s in per_set},
+                           across_seeds=across_seeds, seeds=(0, 1))
 
 
 def concluded(number, reported=None):
@@ -58,15 +61,19 @@ def test_dominance_counts_the_models_whose_every_cluster_stays_and_leaves_out_th
 
 
 def test_the_elbow_sentence_says_whether_any_curve_has_one():
-    def curve(elbows, largest):
-        return {"elbows at k": elbows, "largest elbow strength": largest, "kneedle knee": 5, "power law's knee": 5}
+    def curve(elbows, largest, knee=5):
+        return {"elbows at k": elbows, "largest elbow strength": largest, "kneedle knee": knee, "power law's knee": 5}
 
-    none = stub({"a": {"1a": (claims.FAILS, curve([], 1.2))}, "b": {"1a": (claims.FAILS, curve([], 1.5))}})
-    assert findings.what_we_found(none, concluded("1a")).startswith("No cost curve has an elbow (largest elbow "
-                                                                    "strength 1.20-1.50")
-    one = stub({"a": {"1a": (claims.HOLDS, curve([28], 2.5))}, "b": {"1a": (claims.FAILS, curve([], 1.5))}})
+    near = ((ELBOW, claims.FAILS), (KNEE, claims.FAILS))
+    none = stub({"a": {"1a": (claims.FAILS, curve([], 1.2), near)}, "b": {"1a": (claims.FAILS, curve([], 1.5), near)}})
+    text = findings.what_we_found(none, concluded("1a"))
+    assert text.startswith("No cost curve has an elbow (largest elbow strength 1.20-1.50")
+    assert "on all 2" in text and "stands apart" not in text
+    apart = ((ELBOW, claims.FAILS), (KNEE, claims.PARTLY))
+    one = stub({"a": {"1a": (claims.HOLDS, curve([28], 2.5), near)}, "b": {"1a": (claims.FAILS, curve([], 1.5, 9), apart)}})
     text = findings.what_we_found(one, concluded("1a"))
-    assert text.startswith("1 of 2 cost curves have an elbow") and "on all 2" in text
+    assert text.startswith("1 of 2 cost curves have an elbow") and "on 1 of 2" in text
+    assert text.endswith("; on b (k = 9 against 5) it stands apart, which counts as partly")
 
 
 def test_the_period_sentence_names_the_models_off_and_where_the_match_starts_below_the_papers_k():
@@ -78,13 +85,15 @@ def test_the_period_sentence_names_the_models_off_and_where_the_match_starts_bel
 
 
 def test_the_walk_and_run_sentences_count_pairs_and_gaps():
-    m = stub(across={"2b": {"mean p_ii, walks": {"w1": 0.9, "w2": 0.7}, "mean p_ii, runs": {"r1": 0.8}},
-                     "1b": {"gain rule at 1%": {"walks": {"w1": 10, "w2": 12}, "runs": {"r1": 8}},
-                            "gain rule at 2%": {"walks": {"w1": 4, "w2": 4}, "runs": {"r1": 6}}}})
+    gains = {"gain rule at 1%": {"walks": {"w1": 10, "w2": 12}, "runs": {"r1": 8}},
+             "gain rule at 2%": {"walks": {"w1": 4, "w2": 4}, "runs": {"r1": 6}}}
+    m = stub(across={"2b": ({"mean p_ii, walks": {"w1": 0.9, "w2": 0.7}, "mean p_ii, runs": {"r1": 0.8}}, ()),
+                     "1b": (gains, (("gain rule at 1%", claims.PARTLY), ("gain rule at 2%", claims.FAILS)))})
     assert "higher than a run's in 1 of 2 pairs (walks 0.70-0.90, runs 0.80)" in findings.what_we_found(
         m, concluded("2b"))
-    assert "at 2 common tolerances" in findings.what_we_found(m, concluded("1b")).lower()
-    assert "is -2.0 to +3.0 clusters (the paper: +5)" in findings.what_we_found(m, concluded("1b"))
+    text = findings.what_we_found(m, concluded("1b"))
+    assert text.startswith("At 2 common tolerances") and "is -2.0 to +3.0 clusters (the paper: +5)" in text
+    assert text.endswith("; the walks' mean is above the runs' at 1% (+3.0), which counts as partly")
 
 
 @pytest.mark.parametrize("wider, closer, words", [(True, True, "grows on 1 of 1 models, and its deviation from the "

@@ -15,7 +15,7 @@ from ..analysis import claims
 from ..analysis.claims.protocol import (CONCLUDING, FOUND, DOES_NOT_REPRODUCE, NOT_TESTABLE_HERE,
                                         OBJECTIONS, PARTLY_REPRODUCES, REPRODUCES, UNSTABLE)
 from ..analysis.claims.v4 import DEPENDS_ON_MEASURE, FRAGILE_CONCLUSION
-from .findings import WRITTEN_FOR, what_we_found
+from .findings import WRITTEN_FOR, joined, what_we_found
 from .tables import table
 
 K_WORDS = {"paper_k": "the paper's k", "natural_k": "the natural k"}
@@ -98,6 +98,10 @@ def _reads(c, models: bool = True) -> str:
         return "depends on the measure: " + "; ".join(
             f"{c.words.get(v, v)} by {', '.join(m + rests(m) for m, x in c.by_measure.items() if x == v)}"
             for v in ORDER if v in c.by_measure.values())
+    if c.label == UNSTABLE and not models:  # the seeds' split alone
+        split = sorted(set(c.per_seed), key=lambda x: (-c.per_seed.count(x), x))
+        return "unstable: " + ", ".join(f"{c.words.get(x, x)} on {c.per_seed.count(x)}" + (" of {} seeds".format(
+            len(c.per_seed)) if i == 0 else "") for i, x in enumerate(split))
     if c.label == UNSTABLE and len(c.spans) > 1:
         common = max(set(c.per_seed), key=lambda x: (c.per_seed.count(x), x))
         return (f"unstable: {c.words.get(common, common)} on {c.per_seed.count(common)} of {len(c.per_seed)} seeds (its "
@@ -222,7 +226,8 @@ def _spanned(c) -> str:
 
 def _lead(matrix, found, version: str) -> str:
     """One paragraph: what was judged, and each label with the claims it names (what a claim that
-    depends on the measure, or is unstable, spans beside it), then what the cost curves show."""
+    depends on the measure, or is unstable, spans beside it), then whether the cost curves show
+    an elbow on every seed (claim 1a's first measure; the table has the rest)."""
     sets = matrix.headline_sets(version)
     walks = sum(matrix.kinds[s] == "walk" for s in sets)
     by = _labels(found)
@@ -232,17 +237,9 @@ def _lead(matrix, found, version: str) -> str:
         return c.claim + (f" ({spans})" if spans else "") + (" (disputed)" if _objections(c.claim, version) else "")
 
     elbow = matrix.tally("1a", "natural_k", version)
-    knees = [f for s in sets for f in [matrix.judged[s][0].claim("1a", "natural_k", version).figures]
-             if f.get("kneedle knee") is not None]
-    if knees:
-        lo, hi = min(f["kneedle knee"] for f in knees), max(f["kneedle knee"] for f in knees)
-        same = sum(f["kneedle knee"] == f["power law's knee"] for f in knees)
-        scale = (f"No cost curve singles out the paper's k: {elbow['does not hold']} of {elbow['tested']} show no "
-                 f"elbow by the elbow strength, and the kneedle knees lie at k = {lo}-{hi}, where the power law "
-                 f"fitted to each curve puts its own on {same} of {len(knees)} (claim 1a).")
-    else:
-        scale = (f"The paper's k is a choice these cost curves do not single out: {elbow['does not hold']} of "
-                 f"{elbow['tested']} show no elbow at all (claim 1a).")
+    none = elbow["does not hold"] == elbow["tested"]
+    scale = (f"No cost curve singles out the paper's k: none of the {elbow['tested']} has an elbow" if none else
+             f"{elbow['does not hold']} of {elbow['tested']} cost curves show no elbow") + " (claim 1a)."
     once = [r.claim for r in claims.WRITTEN[version] if r.once]
     return (f"Judged by protocol {version} on {len(sets)} models of the CMU captures ({walks} walks, "
             f"{len(sets) - walks} runs), k-means seeds {matrix.seeds[0]}-{matrix.seeds[-1]}, each claim at the k the "
@@ -266,8 +263,11 @@ def legend(matrix, found, version: str) -> str:
     fragile = (f"**Fragile**: {rule.fragile_at} or more of the perturbations change it (its conclusion at the "
                "stated thresholds beside it); one that does is named under robustness" if rule.fragile_at else
                "**Fragile**: a perturbation changes it (named under robustness)")
+    across = claims.across_models(version)
     return ("How to read them: a cell of the figure is one model's verdict on one claim (holds, partly, does not "
-            "hold; ? when its seeds disagree, * when a perturbation changes it), and a claim's conclusion counts the cells, seed by seed. It "
+            "hold; ? when its seeds disagree, * when a perturbation changes it"
+            + (f"; {joined(across)}, which compare walks with runs, have no column" if across else "")
+            + "), and a claim's conclusion counts the cells, seed by seed. It "
             "**reproduces** when it holds on more than half of the models that can test it, **partly reproduces** "
             "when it holds on fewer but holds or partly holds on at least one, **does not reproduce** when on none"
             + (f" (**observed** and **not observed** for the risk the paper warns of: {', '.join(risks)})" if risks

@@ -440,7 +440,7 @@ def fig19_verdict_matrix(matrix, version: str, claim_ids, headline: dict, sets=N
                ncol=len(VERDICT_COLOURS), fontsize=8, frameon=False)
     checked = version in matrix.perturbed
     fig.suptitle(f"protocol {version}: claims by model over {len(matrix.seeds)} k-means seeds (black outline: the k the "
-                 f"paper states the claim at" + ("; *: fragile, a perturbation changes it" if checked else "") + ")",
+                 f"paper states the claim at" + ("; *: a perturbation changes that model's verdict" if checked else "") + ")",
                  fontsize=9)
     fig.tight_layout(rect=(0, 0.07, 1, 0.95))
     return fig

@@ -17,9 +17,11 @@ import numpy as np
 from .. import paper
 from ..analysis import claims
 from ..analysis.claims.protocol import DOMINANT, ELBOW_RATIO, PERIOD_TOLERANCE, QUICKLY_STRIDES
+from ..analysis.claims.v4 import KNEE
 
 #: The versions whose findings the sentences read (their figures' names): the current one.
 WRITTEN_FOR = ("v7",)
+POWER_LAWS_KNEE = "power law's knee"
 #: The seed every sentence is read off (the first of the matrix's seeds).
 SEED_INDEX = 0
 
@@ -50,7 +52,8 @@ def _span(values, fmt: str = "{:.2f}") -> str:
     return f"{lo.removesuffix('%') if hi.endswith('%') else lo}-{hi}"
 
 
-def _and(items) -> str:
+def joined(items) -> str:
+    """"a", "a and b", "a, b and c"."""
     items = [str(i) for i in items]
     return items[0] if len(items) == 1 else f"{', '.join(items[:-1])} and {items[-1]}"
 
@@ -74,21 +77,32 @@ def natural_number(matrix, c, version) -> str:
     text += (f" (largest elbow strength {_span([x['largest elbow strength'] for x in f])}; an elbow needs "
             f"{ELBOW_RATIO:g})")
     if knees:
-        same = sum(x["kneedle knee"] == x["power law's knee"] for x in knees)
-        text += (f"; the kneedle knees, at k = {_span([x['kneedle knee'] for x in knees], '{:d}')}, are where a "
-                 f"smooth power law puts its own on {_of(same, len(knees))}, against the paper's "
-                 f"{_and(f'{k} ({kind})' for kind, k in paper.CLUSTERS.items())}")
+        apart = {s: g for s, g in got.items() if dict(g.by_measure).get(KNEE) in (claims.HOLDS, claims.PARTLY)}
+        text += (f"; the kneedle knees, at k = {_span([x['kneedle knee'] for x in knees], '{:d}')}, are at or near "
+                 f"where a smooth power law puts its own on {_of(len(knees) - len(apart), len(knees))}, against the "
+                 f"paper's {joined(f'{k} ({kind})' for kind, k in paper.CLUSTERS.items())}")
+        if apart:  # what the measure's "partly" stands on
+            counts = joined(sorted({"holding" if dict(g.by_measure)[KNEE] == claims.HOLDS else "partly"
+                                  for g in apart.values()}))
+            text += ("; on " + joined(f"{s} (k = {g.figures['kneedle knee']} against {g.figures[POWER_LAWS_KNEE]})"
+                                    for s, g in apart.items()) + f" it stands apart, which counts as {counts}")
     return text
 
 
 def walk_needs_more(matrix, c, version) -> str:
     """Claim 1b: the walks' natural k against the runs' at each common tolerance of the gain rule."""
-    f = _across(matrix, "1b", c.k_name, version).figures
-    gaps = [float(np.mean(list(x["walks"].values())) - np.mean(list(x["runs"].values())))
-            for x in f.values() if isinstance(x, dict) and {"walks", "runs"} <= set(x)]
-    return (f"at {len(gaps)} common tolerances of the gain rule the walks' mean natural k minus the runs' is "
-            f"{min(gaps):+.1f} to {max(gaps):+.1f} clusters (the paper: "
+    got = _across(matrix, "1b", c.k_name, version)
+    f = got.figures
+    gaps = {m: float(np.mean(list(x["walks"].values())) - np.mean(list(x["runs"].values())))
+            for m, x in f.items() if isinstance(x, dict) and {"walks", "runs"} <= set(x)}
+    text = (f"at {len(gaps)} common tolerances of the gain rule the walks' mean natural k minus the runs' is "
+            f"{min(gaps.values()):+.1f} to {max(gaps.values()):+.1f} clusters (the paper: "
             f"{paper.CLUSTERS['walk'] - paper.CLUSTERS['run']:+d})")
+    above = [m for m, v in got.by_measure if v in (claims.HOLDS, claims.PARTLY) and m in gaps]
+    if above:  # what the measures' "partly" stands on
+        text += ("; the walks' mean is above the runs' " + joined(f"{m.removeprefix('gain rule ')} ({gaps[m]:+.1f})"
+                                                                 for m in above) + ", which counts as partly")
+    return text
 
 
 def dominance(matrix, c, version) -> str:
@@ -119,7 +133,7 @@ def settles(matrix, c, version) -> str:
     text = f"every start ends on a cycle covering a whole stride on {_of(len(held), len(got))} models"
     text += f" (on {len(partly)} more, most starts do)" if partly else ""
     if short:
-        text += (f"; on {_and(short)} the best cycle covers {_and(f'{x:.0%}' for x in short.values())} of a "
+        text += (f"; on {joined(short)} the best cycle covers {joined(f'{x:.0%}' for x in short.values())} of a "
                  "stride")
     return text
 
@@ -130,8 +144,11 @@ def reaches_cycle(matrix, c, version) -> str:
     strides = [v for g in got.values() for v in g.figures["strides before a stride cycle (inf: never)"].values()]
     reached = [v for v in strides if v is not None]
     quick = sum(v <= QUICKLY_STRIDES for v in reached)
+    every = sum(all(v is not None and v <= QUICKLY_STRIDES
+                    for v in g.figures["strides before a stride cycle (inf: never)"].values()) for g in got.values())
     return (f"{quick} of {len(strides)} start-up clusters reach the stride cycle within {QUICKLY_STRIDES:g} stride "
-            f"({len(strides) - len(reached)} never do), on the {len(got)} walks with a start-up")
+            f"({len(strides) - len(reached)} never do), on the {len(got)} walks with a start-up; every one of them "
+            f"does on {_of(every, len(got))} walks")
 
 
 def period(matrix, c, version) -> str:
@@ -173,7 +190,7 @@ def on_cycle(matrix, c, version) -> str:
     """Claim 6a: how many of the walk's 30 clusters lie on the cycle."""
     f = [g.figures for g in _models(matrix, "6a", c.k_name, version).values()]
     on = sorted(x["on the cycle"] for x in f)
-    return (f"{_and(on)} of {f[0]['clusters']} clusters lie on the cycle "
+    return (f"{joined(on)} of {f[0]['clusters']} clusters lie on the cycle "
             f"({_span([x['share'] for x in f], '{:.0%}')}) on the {len(f)} walks with a start-up "
             f"(the paper: {paper.WALK_CYCLE_STATES}, {paper.WALK_CYCLE_STATES / paper.WALK_CLUSTERS:.0%})")
 
