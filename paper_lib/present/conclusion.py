@@ -11,6 +11,7 @@ from collections import Counter
 import numpy as np
 
 from .. import paper
+from ..method.model import MotionModel
 from ..analysis import claims
 from ..analysis.claims.protocol import (CONCLUDING, FOUND, DOES_NOT_REPRODUCE, NOT_TESTABLE_HERE,
                                         OBJECTIONS, PARTLY_REPRODUCES, REPRODUCES, UNSTABLE)
@@ -276,7 +277,17 @@ def legend(matrix, found, version: str) -> str:
             "shown with what its seeds give. "
             + (f"**Depends on the measure**: the claim's defensible measures give different conclusions, each shown "
                f"(the figure shows the first, {'; '.join(first)}). " if first else "")
-            + fragile + ". **Disputed**: an open objection of a referee bears on it.")
+            + fragile + "; **robust**: none changes it (one may change a model's verdict, *, and leave the count as "
+            "it was). **Disputed**: an open objection of a referee bears on it. " + _natural_k())
+
+
+def _natural_k() -> str:
+    """What "the natural k" is: the model's default rule, in words."""
+    model = MotionModel()
+    if model.rule == "gain":
+        return (f"The natural k is our stated rule's (the model's default): the smallest k from which no further "
+                f"cluster buys more than {model.tol:.0%} of cost(1).")
+    return f"The natural k is our stated rule's (the model's default): rule '{model.rule}'."
 
 
 def conclusion(matrix, version: str = claims.CURRENT) -> str:
