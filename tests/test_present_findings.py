@@ -107,3 +107,12 @@ def test_the_projection_sentence_counts_where_the_scatter_grows(wider, closer, w
          "scatter against the captured frames": 0.002,
          "scatter against the captured frames, projected": 0.001 if closer else 0.003}
     assert words in findings.what_we_found(stub({"a": {"7b": (claims.FAILS, f)}}), concluded("7b"))
+
+
+def test_measures_named_together_say_their_common_words_once():
+    from paper_lib.present.conclusion import _named
+
+    assert _named(["gain rule at 0.5%", "gain rule at 0.2%"]) == "gain rule at 0.5% and 0.2%"
+    assert _named(["mean", "largest", "95th percentile"]) == "mean, largest and 95th percentile"
+    assert _named(["gain rule at 1%"]) == "gain rule at 1%"
+    assert _named(["a b", "a c d", "a b e"]) == "a b, c d and b e"

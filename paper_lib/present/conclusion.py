@@ -85,21 +85,35 @@ def _why_not(matrix, c, version) -> str:
     return "; ".join(f"{why} ({n})" for why, n in reasons.most_common(2))
 
 
-def _reads(c, models: bool = True) -> str:
+def _named(measures) -> str:
+    """Measures by name, their common leading words said once ("the gain rule at 0.5% and 0.2%")."""
+    if len(measures) < 2:
+        return joined(measures)
+    words = [m.split(" ") for m in measures]
+    shortest = min(map(len, words))
+    n = next((i for i in range(shortest) if len({w[i] for w in words}) > 1), shortest - 1)  # a word left to each
+    return joined(measures) if n == 0 else " ".join(words[0][:n]) + " " + joined(" ".join(w[n:]) for w in words)
+
+
+def _reads(c, full: bool = True) -> str:
     """The conclusion as the rule words it: its label (the claim's own words for it), with what a
-    fragile conclusion or one that depends on the measure stands on (``models``: with how many
-    models each measure holds or partly holds on)."""
+    fragile conclusion or one that depends on the measure stands on; ``full``: with how many
+    models each measure holds or partly holds on and what an unstable one's perturbations span,
+    else the landing's short form (the measures that can test the claim, by name; the seeds'
+    split)."""
     if c.label == FRAGILE_CONCLUSION:
         return f"fragile (at the stated thresholds: {c.words.get(c.stated, c.stated)})"
     if c.label == DEPENDS_ON_MEASURE:
         def rests(m):
             held, tested = c.measure_models.get(m, (0, 0))
-            return f" (holds or partly on {held} of {tested} models)" if models and tested > 1 else ""
+            return f" (holds or partly on {held} of {tested} models)" if tested > 1 else ""
 
+        shown = [v for v in ORDER if v in c.by_measure.values() and (full or v != NOT_TESTABLE_HERE)]
         return "depends on the measure: " + "; ".join(
-            f"{c.words.get(v, v)} by {', '.join(m + rests(m) for m, x in c.by_measure.items() if x == v)}"
-            for v in ORDER if v in c.by_measure.values())
-    if c.label == UNSTABLE and not models:  # the seeds' split alone
+            f"{c.words.get(v, v)} by " + (", ".join(m + rests(m) for m, x in c.by_measure.items() if x == v) if full
+                                          else _named([m for m, x in c.by_measure.items() if x == v]))
+            for v in shown)
+    if c.label == UNSTABLE and not full:
         split = sorted(set(c.per_seed), key=lambda x: (-c.per_seed.count(x), x))
         return "unstable: " + ", ".join(f"{c.words.get(x, x)} on {c.per_seed.count(x)}" + (" of {} seeds".format(
             len(c.per_seed)) if i == 0 else "") for i, x in enumerate(split))
@@ -172,9 +186,9 @@ def _table(matrix, found, version: str) -> str:
     return table(rows, ("claim", "the paper says", "conclusion", "robustness", "rests on"))
 
 
-def _concluded(c, matrix, models: bool = True) -> str:
+def _concluded(c, matrix, full: bool = True) -> str:
     """The conclusion as the rule words it (:func:`_reads`), with how many seeds give it."""
-    return _reads(c, models) + ("" if c.label == UNSTABLE else f", {c.agreeing} of {len(matrix.seeds)} seeds")
+    return _reads(c, full) + ("" if c.label == UNSTABLE else f", {c.agreeing} of {len(matrix.seeds)} seeds")
 
 
 def landing_table(matrix, found, version: str) -> str:
@@ -187,7 +201,7 @@ def landing_table(matrix, found, version: str) -> str:
         objections = _objections(c.claim, version)
         linked = ", ".join(f"[{o}]({OBJECTIONS_PAGE.format(version=version)})" for o in objections)
         rows.append((c.claim, c.paper, what_we_found(matrix, c, version),
-                     _concluded(c, matrix, models=False) + (f" (disputed: {linked})" if objections else ""),
+                     _concluded(c, matrix, full=False) + (f" (disputed: {linked})" if objections else ""),
                      _robustness(c)))
     return table(rows, ("claim", "the paper says", f"what we found (seed {matrix.seeds[0]})", "conclusion",
                         "robustness"))
