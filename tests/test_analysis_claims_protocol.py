@@ -26,22 +26,48 @@ def test_v3_amends_v2_by_written_amendments_and_answers_every_point_of_the_revie
     assert {a for *_, amendments in claims.RESPONSE for a in amendments} == named  # every amendment answers a point
 
 
-def test_each_version_is_written_by_its_own_module():
-    import importlib
+def _top_level(module) -> tuple[set, set, list]:
+    """A module's own top-level assignments: the names bound, the registry keys it sets
+    (``OBJECTIONS["v3"] = ...``), and the calls of ``protocol.write``."""
+    import ast
     import inspect
+
+    tree = ast.parse(inspect.getsource(module))
+    names, keys, writes = set(), set(), []
+    for node in tree.body:
+        if isinstance(node, ast.Assign):
+            for t in node.targets:
+                if isinstance(t, ast.Name):
+                    names.add(t.id)
+                elif isinstance(t, ast.Tuple):
+                    names.update(e.id for e in t.elts if isinstance(e, ast.Name))
+                elif isinstance(t, ast.Subscript) and isinstance(t.value, ast.Name):
+                    keys.add((t.value.id, ast.literal_eval(t.slice)))
+        elif isinstance(node, ast.Expr) and isinstance(node.value, ast.Call):
+            f = node.value.func
+            if isinstance(f, ast.Attribute) and f.attr == "write":
+                writes.append(node.value)
+    return names, keys, writes
+
+
+def test_each_version_is_written_by_its_own_module():
+    import ast
+    import importlib
 
     from paper_lib.analysis.claims import protocol
 
-    for version in protocol.IN_FORCE:  # its rows, amendments, rule and response are its module's objects
+    for version in protocol.IN_FORCE:  # its module defines what it writes into the registry
         module = importlib.import_module(f"paper_lib.analysis.claims.{version}")
-        own = {id(x) for x in vars(module).values()}
-        assert id(protocol.WRITTEN[version]) in own, version
-        for registry in (protocol.AMENDED, protocol.RESPONSES):
-            assert version not in registry or id(registry[version]) in own, version
-        source = inspect.getsource(module)  # its errata and objections are written at its end
-        assert version not in protocol.OBJECTIONS or f'OBJECTIONS["{version}"] = (' in source, version
-        assert version not in protocol.FOUND or f'FOUND["{version}"] = ' in source, version
-    assert not [n for n in vars(protocol) if n.startswith(("PROTOCOL_V", "AMENDMENTS", "FIXED")) or n == "RESPONSE"]
+        names, keys, writes = _top_level(module)
+        assert len(writes) == 1 and ast.literal_eval(writes[0].args[0]) == version, version
+        passed = [a.id for a in writes[0].args[1:] if isinstance(a, ast.Name)]
+        assert passed and set(passed) <= names, (version, passed)  # its rows and amendments, not imported ones
+        assert ("OBJECTIONS", version) in keys or version not in protocol.OBJECTIONS, version
+        assert ("FOUND", version) in keys or version not in protocol.FOUND, version
+    names, _, writes = _top_level(protocol)  # the shared module writes no version and holds no version's texts
+    assert not writes
+    assert not [n for n in names if n.startswith(("PROTOCOL_V", "AMENDMENTS", "FIXED", "RESPONSE", "CONCLUSION_RULE",
+                                                  "ERRATA"))]
     assert [e.version for e in protocol.errata()][:7] == ["v2", "v3", "v3", "v3", "v3", "v3", "v2"]  # E1-E7, v3's
 
 

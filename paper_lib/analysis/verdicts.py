@@ -3,7 +3,7 @@ every registered walk and run and on the run models of several takes, over sever
 seeds: the verdict matrix (model sets x claims, at each k, per version), the claims that
 compare sets (1b, 2b), "holds on N of M testable sets" per claim, each verdict again under
 the perturbations of the robustness check (v3: fragile when one changes it), the conclusion
-per claim (:data:`~paper_lib.analysis.claims.protocol.CONCLUDING`), the cells that moved
+per claim (each version's rule, :data:`~paper_lib.analysis.claims.protocol.CONCLUDING`), the cells that moved
 from one version to the next (each counted once), and the run verdicts that change between
 single takes and their multi-take model.
 
@@ -71,7 +71,7 @@ class Move:
 
 @dataclass(frozen=True)
 class Conclusion:
-    """One claim's conclusion (:data:`~paper_lib.analysis.claims.protocol.CONCLUDING`):
+    """One claim's conclusion (by its version's rule, :data:`~paper_lib.analysis.claims.protocol.CONCLUDING`):
     at its headline k, the conclusion a majority of the seeds give (or "unstable") with how
     many give it, each seed's, on each seed the models it holds on and those that test it (what
     the rule reads; none for a claim judged across models), the tally of the verdicts over the

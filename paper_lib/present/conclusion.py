@@ -313,7 +313,8 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
     found = matrix.conclusions(version)
     if version not in WRITTEN_FOR:
         return f"{_lead(matrix, found, version)}\n\n{_table(matrix, found, version)}"
-    return f"{_lead(matrix, found, version)}\n\n{landing_table(matrix, found, version)}\n\n{legend(matrix, found, version)}"
+    return "\n\n".join((_lead(matrix, found, version), landing_table(matrix, found, version),
+                        legend(matrix, found, version)))
 
 
 def conclusion_in_words(matrix, version: str = claims.CURRENT) -> str:

@@ -224,8 +224,8 @@ def projection(matrix, c, version) -> str:
     wider = sum(x["scatter against the key frames, projected"] > x["scatter against the key frames"] for x in f)
     closer = sum(x["scatter against the captured frames, projected"] < x["scatter against the captured frames"]
                  for x in f)
-    return (f"projecting cancels the mean shortening (after it: {_span(after, '{:+.2%}')}) but scatters the bones more: "
-            f"each bone's deviation from the key frames' blend grows on {_of(wider, len(f))} models, and its "
+    return (f"projecting cancels the mean shortening (after it: {_span(after, '{:+.2%}')}) but scatters the bones "
+            f"more: each bone's deviation from the key frames' blend grows on {_of(wider, len(f))} models, and its "
             f"deviation from the captured frames' blend falls on {_of(closer, len(f))}")
 
 

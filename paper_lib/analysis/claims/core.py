@@ -264,10 +264,10 @@ def rounded(x, nd=3):
 
 
 def conclusion(verdicts) -> str:
-    """The conclusion rule (:data:`~.protocol.CONCLUDING`) on one seed's verdicts of one
-    claim, one per model: reproduces when it holds on more than half of the models that can test
-    it, does not reproduce when it holds, or partly holds, on none of them, partly reproduces in
-    between, not testable here when none can."""
+    """The conclusion rule (v3's, :data:`~.v3.CONCLUSION_RULE`, which later versions keep) on one
+    seed's verdicts of one claim, one per model: reproduces when it holds on more than half of the
+    models that can test it, does not reproduce when it holds, or partly holds, on none of them,
+    partly reproduces in between, not testable here when none can."""
     tested = [v for v in verdicts if v != NOT_TESTABLE]
     if not tested:
         return NOT_TESTABLE_HERE

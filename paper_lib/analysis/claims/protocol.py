@@ -1,8 +1,9 @@
-"""What every version of the claims protocol shares (data only): the verdicts' and the
-conclusions' words, the thresholds of v1-v3 as named constants (later versions and the measures
-read them; each version's module says which of them it uses), the shapes of a protocol's row
-(:class:`Rule`), an amendment, an erratum, an objection and a conclusion rule, and the registry
-every version writes itself into from its own module (:func:`write`): :data:`WRITTEN`, the
+"""What every version of the claims protocol shares (data, and the functions that read it): the
+verdicts' and the conclusions' words, the thresholds of v1-v3 as named constants (later versions
+and the measures read them; each version's module imports those it uses), the perturbations of
+the robustness check (:data:`PERTURBATIONS`, v3's, which later versions extend), the shapes of a
+protocol's row (:class:`Rule`), an amendment, an erratum, an objection and a conclusion rule, and
+the registry every version writes itself into from its own module (:func:`write`): :data:`WRITTEN`, the
 versions in force (:data:`IN_FORCE`, :data:`VERSIONS`) and the current one (:data:`CURRENT`),
 with their amendments, conclusion rules, responses, errata and objections.
 
