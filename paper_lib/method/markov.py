@@ -173,13 +173,14 @@ class MarkovChain(Chain):
         return self._moves()
 
     def _moves(self) -> "MarkovChain":
-        """Each state's argmax move, found once: the walks from every start (the claims walk every
-        chain many times) only look it up."""
+        """Each state's argmax move, and the walk from every occupied state, found once: the
+        claims read every chain's walks many times (each version, each perturbation)."""
         off = self.transitions_.copy()
         np.fill_diagonal(off, -1.0)
         best = np.argmax(off, axis=1)
         self._next = tuple(int(j) if off[i, j] > 0 else None for i, j in enumerate(best))
         self.dead_ends_ = tuple(i for i, j in enumerate(self._next) if j is None)
+        self._walks = tuple(self.highest_probability_path(int(s)) for s in np.flatnonzero(self.occupancy_ > 0))
         return self
 
     @classmethod
@@ -217,9 +218,9 @@ class MarkovChain(Chain):
         return ProbablePath(start, tuple(order[:k]), tuple(order[k:]))
 
     def paths(self, starts=None) -> list[ProbablePath]:
-        """Walks from every occupied state (or from ``starts``)."""
+        """Walks from every occupied state (found at fit), or from ``starts``."""
         if starts is None:
-            starts = np.flatnonzero(self.occupancy_ > 0)
+            return list(self._walks)
         return [self.highest_probability_path(int(s)) for s in starts]
 
     def dwell_along(self, cycle) -> np.ndarray:

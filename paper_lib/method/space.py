@@ -124,7 +124,7 @@ class ShapeSpace:
                 self.data_period_ = data_period(self.reduced_sequences(), min_period=min_period_frames(self.frame_time_))
             except ParameterError:  # not periodic in shape space (e.g. unaligned travel): no period
                 self.data_period_ = None
-        self._models = OrderedDict()
+        self._models, self._onsets = OrderedDict(), {}
         return self
 
     def refit(self, **changes) -> "ShapeSpace":
@@ -258,8 +258,12 @@ class ShapeSpace:
             return kmeans(self.reduced_, k, self.n_init, self.random_state).centres
 
     def gait_onset(self, sequence: int = 0) -> int:
-        """First frame of steady gait in a training sequence (see :func:`~paper_lib.method.periods.gait_onset`)."""
-        return gait_onset(self.motions_[sequence])
+        """First frame of steady gait in a training sequence (see :func:`~paper_lib.method.periods.gait_onset`),
+        found once per sequence: the claims ask for it hundreds of times per model."""
+        self._require_fit("gait_onset")
+        if sequence not in self._onsets:
+            self._onsets[sequence] = gait_onset(self.motions_[sequence])
+        return self._onsets[sequence]
 
     def poses(self, B) -> np.ndarray:
         """Reduced coordinates back to (n, J, 3) poses in the aligned frame."""
