@@ -273,12 +273,12 @@ def legend(matrix, found, version: str) -> str:
     n = len(matrix.seeds)
     seeds = f"{rule.seeds} of the {n} seeds" if rule.seeds else f"a majority of the {n} seeds"
     risks = [f"{c.claim}" for c in found if c.words]
+    across = claims.across_models(version)
     first = [f"{c.claim}: {next(iter(c.by_measure))}" for c in found
-             if c.label == DEPENDS_ON_MEASURE and c.claim not in claims.across_models(version)]
+             if c.label == DEPENDS_ON_MEASURE and c.claim not in across]
     fragile = (f"**Fragile**: {rule.fragile_at} or more of the perturbations change it (its conclusion at the "
                "stated thresholds beside it); one that does is named under robustness" if rule.fragile_at else
                "**Fragile**: a perturbation changes it (named under robustness)")
-    across = claims.across_models(version)
     return ("How to read them: a cell of the figure is one model's verdict on one claim (holds, partly, does not "
             "hold; ? when its seeds disagree, * when a perturbation changes it"
             + (f"; {joined(across)}, which compare walks with runs, have no column" if across else "")
@@ -311,10 +311,8 @@ def conclusion(matrix, version: str = claims.CURRENT) -> str:
     :func:`details_table` the working. A version the sentences were not written for
     (:data:`~.findings.WRITTEN_FOR`) shows what each conclusion rests on in their place."""
     found = matrix.conclusions(version)
-    if version not in WRITTEN_FOR:
-        return f"{_lead(matrix, found, version)}\n\n{_table(matrix, found, version)}"
-    return "\n\n".join((_lead(matrix, found, version), landing_table(matrix, found, version),
-                        legend(matrix, found, version)))
+    parts = [_lead, landing_table, legend] if version in WRITTEN_FOR else [_lead, _table]
+    return "\n\n".join(part(matrix, found, version) for part in parts)
 
 
 def conclusion_in_words(matrix, version: str = claims.CURRENT) -> str:

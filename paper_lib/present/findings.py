@@ -77,13 +77,13 @@ def natural_number(matrix, c, version) -> str:
     text += (f" (largest elbow strength {_span([x['largest elbow strength'] for x in f])}; an elbow needs "
             f"{ELBOW_RATIO:g})")
     if knees:
-        apart = {s: g for s, g in got.items() if dict(g.by_measure).get(KNEE) in (claims.HOLDS, claims.PARTLY)}
+        kneedle = {s: dict(g.by_measure).get(KNEE) for s, g in got.items()}
+        apart = {s: g for s, g in got.items() if kneedle[s] in (claims.HOLDS, claims.PARTLY)}
         text += (f"; the kneedle knees, at k = {_span([x['kneedle knee'] for x in knees], '{:d}')}, are at or near "
                  f"where a smooth power law puts its own on {_of(len(knees) - len(apart), len(knees))}, against the "
                  f"paper's {joined(f'{k} ({kind})' for kind, k in paper.CLUSTERS.items())}")
         if apart:  # what the measure's "partly" stands on
-            counts = joined(sorted({"holding" if dict(g.by_measure)[KNEE] == claims.HOLDS else "partly"
-                                  for g in apart.values()}))
+            counts = joined(sorted({"holding" if kneedle[s] == claims.HOLDS else "partly" for s in apart}))
             text += ("; on " + joined(f"{s} (k = {g.figures['kneedle knee']} against {g.figures[POWER_LAWS_KNEE]})"
                                     for s, g in apart.items()) + f" it stands apart, which counts as {counts}")
     return text

@@ -72,10 +72,11 @@ def sync() -> list[str]:
         missing = sorted(set(blocks(text)) - set(outputs))
         if missing:
             raise PaperLibError(f"{path.name}: no notebook cell names the block(s) {', '.join(missing)}")
-        new = BLOCK.sub(lambda m: f"<!-- begin: {m.group(1)} -->\n{rebased(outputs[m.group(1)], path)}\n"
-                                  f"<!-- end: {m.group(1)} -->", text)
+        here = {n: rebased(outputs[n], path) for n in blocks(text)}
+        new = BLOCK.sub(lambda m: f"<!-- begin: {m.group(1)} -->\n{here[m.group(1)]}\n<!-- end: {m.group(1)} -->",
+                        text)
         if new != text:
-            changed += [f"{path.name}: {n}" for n, body in blocks(text).items() if body != rebased(outputs[n], path)]
+            changed += [f"{path.name}: {n}" for n, body in blocks(text).items() if body != here[n]]
             with atomic_path(path) as tmp:
                 tmp.write_text(new)
     return changed
