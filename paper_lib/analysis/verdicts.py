@@ -132,6 +132,9 @@ class Matrix:
     stable: dict
     refits: dict = field(default_factory=dict)
     perturbed: dict = field(default_factory=dict)
+    #: each version's conclusions once computed: the conclusion, its table, its words and its
+    #: working all read them (the matrix is frozen, so they cannot go stale)
+    _concluded: dict = field(default_factory=dict, repr=False, compare=False)
 
     def verdict(self, name: str, claim: str, k_name: str, version: str = claims.CURRENT) -> str:
         return self.stable[version][name][claim][k_name][0]
@@ -269,6 +272,11 @@ class Matrix:
         rule (:data:`~paper_lib.analysis.claims.protocol.CONCLUDING`): over the seeds, over the
         measures where a claim has more than one, with its robustness where the version checks it
         (a perturbation that changes the conclusion makes it fragile)."""
+        if version not in self._concluded:
+            self._concluded[version] = self._conclude(version)
+        return self._concluded[version]
+
+    def _conclude(self, version: str) -> tuple[Conclusion, ...]:
         rule = CONCLUDING.get(version)
         fewest = rule.seeds if rule else None
         rows = []
